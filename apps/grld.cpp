@@ -1,0 +1,235 @@
+// grld: the deployer. Builds the configuration from YAML files, inline YAML and path=value
+// overrides, then runs the top-level `experiment`.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "grl/core/log.h"
+#include "grl/core/stop.h"
+#include "grl/core/text.h"
+#include "grl/core/tree.h"
+#include "grl/experiments/experiment.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void on_signal(int sig) {
+  if (grl::stop_requested()) {
+    // Second interrupt: give up at once.
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  grl::request_stop();
+}
+
+std::string header() {
+  std::ostringstream os;
+  os << std::setw(15) << "Trial" << ' ' << std::setw(15) << "Steps" << ' ' << std::setw(15)
+     << "Episode reward" << ' ' << std::setw(15) << "Episode time" << ' ' << std::setw(15)
+     << "Reward/s" << ' ' << std::setw(15) << "Wall time";
+  return os.str();
+}
+
+std::string human(double x) {
+  char buf[32];
+  if (x >= 1e6) {
+    std::snprintf(buf, sizeof(buf), "%.2fM", x / 1e6);
+  } else if (x >= 1e3) {
+    std::snprintf(buf, sizeof(buf), "%.1fk", x / 1e3);
+  } else {
+    std::snprintf(buf, sizeof(buf), "%.0f", x);
+  }
+  return buf;
+}
+
+// Shows reported lines on stdout and, on a terminal, a one-line progress bar on stderr.
+class ProgressDisplay {
+ public:
+  ProgressDisplay(bool bar, bool quiet) : bar_(bar), quiet_(quiet), start_(Clock::now()) {}
+
+  void operator()(const grl::Progress& p) {
+    if (p.reported && !quiet_) {
+      clear_bar();
+      if (!header_done_) {
+        std::cout << header() << '\n';
+        header_done_ = true;
+      }
+      std::cout << p.line << '\n';
+      std::cout.flush();
+      drawn_ = false;
+    }
+    if (!bar_) return;
+    const auto now = Clock::now();
+    if (drawn_ && now - last_draw_ < std::chrono::milliseconds(100) && !p.reported) return;
+    last_draw_ = now;
+    draw(p, now);
+  }
+
+  void finish() { clear_bar(); }
+
+ private:
+  void draw(const grl::Progress& p, Clock::time_point now) {
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    double fraction = -1;
+    if (p.episodes > 0) fraction = static_cast<double>(p.episode) / static_cast<double>(p.episodes);
+    if (p.steps_limit > 0) {
+      const double f = static_cast<double>(p.steps) / static_cast<double>(p.steps_limit);
+      fraction = std::max(fraction, f);
+    }
+    std::ostringstream os;
+    os << "\r\033[K";
+    if (p.runs > 1) os << "run " << (p.run + 1) << "/" << p.runs << " ";
+    if (fraction >= 0) {
+      const int width = 24;
+      const int filled = static_cast<int>(std::min(1.0, fraction) * width);
+      os << '[' << std::string(filled, '#') << std::string(width - filled, '.') << "] ";
+    }
+    os << "episode " << p.episode;
+    if (p.episodes > 0) os << "/" << p.episodes;
+    os << " | " << human(static_cast<double>(p.steps)) << " steps";
+    if (!std::isnan(p.last_reported)) os << " | last return " << grl::text::format_fixed(p.last_reported, 1);
+    if (elapsed > 0) os << " | " << human(static_cast<double>(p.steps) / elapsed) << " steps/s";
+    std::cerr << os.str() << std::flush;
+    drawn_ = true;
+  }
+
+  void clear_bar() {
+    if (bar_ && drawn_) std::cerr << "\r\033[K" << std::flush;
+    drawn_ = false;
+  }
+
+  bool bar_, quiet_;
+  bool header_done_ = false, drawn_ = false;
+  Clock::time_point start_, last_draw_;
+};
+
+// A small text plot of the learning curve.
+void plot_curve(const grl::Vector& curve, std::ostream& os) {
+  if (curve.size() < 2) return;
+  const int width = std::min<int>(64, static_cast<int>(curve.size()));
+  const int height = 12;
+  std::vector<double> cols(static_cast<size_t>(width));
+  for (int c = 0; c < width; ++c) {
+    const Eigen::Index a = c * curve.size() / width, b = std::max<Eigen::Index>(a + 1, (c + 1) * curve.size() / width);
+    cols[static_cast<size_t>(c)] = curve.segment(a, b - a).mean();
+  }
+  const double lo = *std::min_element(cols.begin(), cols.end());
+  const double hi = *std::max_element(cols.begin(), cols.end());
+  const double span = hi > lo ? hi - lo : 1;
+  os << "\nLearning curve (reported episode return, " << curve.size() << " points):\n";
+  for (int r = height - 1; r >= 0; --r) {
+    const double level = lo + span * (r + 0.5) / height;
+    std::string label = r == height - 1 ? grl::text::format_fixed(hi, 1)
+                        : r == 0        ? grl::text::format_fixed(lo, 1)
+                                        : "";
+    os << std::setw(12) << label << " |";
+    for (int c = 0; c < width; ++c) {
+      const int cell = static_cast<int>(std::floor((cols[static_cast<size_t>(c)] - lo) / span * height - 1e-9));
+      os << (cell == r ? '*' : (cell > r && level <= cols[static_cast<size_t>(c)] ? ':' : ' '));
+    }
+    os << '\n';
+  }
+  os << std::setw(12) << "" << " +" << std::string(static_cast<size_t>(width), '-') << "\n";
+  os << std::setw(14) << "first" << std::string(static_cast<size_t>(std::max(0, width - 9)), ' ')
+     << "last\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "grld: build a GRL configuration and run its experiment.\n"
+      "Arguments are YAML files, inline YAML ('experiment: {runs: 2}') and overrides "
+      "(experiment/agent/predictor/alpha=0.1), merged in order: later ones win."};
+  std::vector<std::string> inputs;
+  int64_t seed = -1;
+  int verbose = 0;
+  bool quiet = false, dry_run = false, print = false, lenient = false, plain = false;
+  app.add_option("inputs", inputs, "Configuration files, inline YAML, or path=value overrides")
+      ->required();
+  app.add_option("-s,--seed", seed, "Random seed (default: the configuration's 'seed', else 0)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("-v,--verbose", verbose, "More log output (repeatable)");
+  app.add_flag("-q,--quiet", quiet, "Print only errors and the final summary");
+  app.add_flag("--dry-run", dry_run, "Build and validate the configuration, run nothing");
+  app.add_flag("--print", print, "Print the resolved configuration as YAML");
+  app.add_flag("--lenient", lenient, "Unknown parameters are warnings instead of errors");
+  app.add_flag("--plain", plain, "No progress bar, even on a terminal");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  grl::log::set_level(quiet ? grl::log::kWarning : grl::log::kInfo + verbose);
+
+  grl::ConfigTree::Options options;
+  options.lenient = lenient;
+  if (seed >= 0) {
+    options.seed = static_cast<uint64_t>(seed);
+    options.seed_given = true;
+  }
+  grl::ConfigTree tree(options);
+  grl::Experiment* experiment = nullptr;
+  try {
+    for (const std::string& input : inputs) tree.load_argument(input);
+    tree.instantiate();
+    if (print) std::cout << tree.dump();
+    if (!tree.has("experiment")) {
+      const auto keys = tree.top_level_keys();
+      throw grl::ConfigError("the configuration has no top-level 'experiment' (top-level keys: " +
+                                 grl::text::join(keys, ", ") + ")",
+                             "", {}, grl::text::did_you_mean("experiment", keys));
+    }
+    experiment = tree.get<grl::Experiment>("experiment");
+    if (experiment == nullptr) {
+      throw grl::ConfigError("'experiment' must be an object whose type starts with 'experiment/'",
+                             "experiment");
+    }
+  } catch (const grl::ConfigError& e) {
+    std::cerr << "grld: error: " << e.what() << std::endl;
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "grld: error: " << e.what() << std::endl;
+    return 1;
+  }
+  if (dry_run) {
+    if (!quiet) std::cerr << "grld: configuration is valid (seed " << tree.seed() << ")" << std::endl;
+    return 0;
+  }
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  ProgressDisplay display(isatty(STDERR_FILENO) && !plain && !quiet, quiet);
+  grl::set_progress_listener([&display](const grl::Progress& p) { display(p); });
+  int status = 0;
+  grl::Vector curve;
+  try {
+    curve = experiment->run();
+  } catch (const grl::ConfigError& e) {
+    display.finish();
+    std::cerr << "grld: error: " << e.what() << std::endl;
+    status = 1;
+  } catch (const std::exception& e) {
+    display.finish();
+    std::cerr << "grld: error: " << e.what() << std::endl;
+    status = 2;
+  }
+  display.finish();
+  grl::set_progress_listener(nullptr);
+  if (status == 0 && !quiet) plot_curve(curve, std::cout);
+  if (grl::stop_requested()) {
+    std::cerr << "grld: interrupted; output files are complete up to the last finished episode"
+              << std::endl;
+    return status ? status : 130;
+  }
+  return status;
+}

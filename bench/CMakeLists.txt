@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+file(GLOB GRL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+add_executable(grl_bench ${GRL_BENCH_SOURCES})
+target_link_libraries(grl_bench PRIVATE grl benchmark::benchmark benchmark::benchmark_main)

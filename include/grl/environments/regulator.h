@@ -1,0 +1,45 @@
+// The generic regulator task (environment facts 0.5): drive the state to a goal under a
+// quadratic, absolute or square-root cost. Concrete tasks (task/<system>/regulator) derive from
+// it, give their own defaults in request() and their observation in observe().
+#pragma once
+
+#include "grl/environments/environment.h"
+
+namespace grl {
+
+class RegulatorTask : public Task {
+ public:
+  enum class Cost { kQuadratic, kAbsolute, kSqrt };
+
+  static void request(const std::string& role, ConfigurationRequest* config);
+  void configure(Configuration& config) override;
+
+  void start(int test, Vector* state) override;
+  void observe(const Vector& state, Observation* obs, int* terminal) const override;
+  void evaluate(const Vector& state, const Vector& action, const Vector& next,
+                double* reward) const override;
+  bool invert(const Observation& obs, Vector* state, double time) const override;
+  bool reward_hessian(const Vector& state, const Vector& action, Matrix* hessian) const override;
+
+ protected:
+  // Cost of (state without time, action) under the configured functions.
+  double regulator_reward(const Vector& state, const Vector& action) const;
+  // Timeout or leaving the operating region [min, max].
+  int regulator_terminal(const Vector& state) const;
+  // Observation and action bounds are published by the concrete task via provide().
+  size_t dims() const { return static_cast<size_t>(start_.size()); }
+
+  Vector start_, goal_, goal_action_, stddev_, q_, r_, min_, max_, state_scaling_, action_scaling_;
+  double timeout_ = 10, smoothing_ = 0.01;
+  Cost function_ = Cost::kQuadratic, r_function_ = Cost::kQuadratic;
+};
+
+// Helpers shared by tasks.
+// Angle wrapped into [0, 2pi).
+double wrap_positive(double angle);
+// Angle wrapped into [-pi, pi).
+double wrap_centered(double angle);
+// Distance from upright as the facts define it: fmod(|a|, 2pi), minus 2pi if above pi.
+double upright_distance(double angle);
+
+}  // namespace grl

@@ -1,0 +1,45 @@
+// A Projection is a feature vector: sparse (indices with optional weights: tile coding, grids,
+// RBFs) or dense (Fourier, identity, ANN inputs). Buffers keep their capacity between calls, so
+// projecting into an existing Projection does not allocate.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "grl/core/types.h"
+
+namespace grl {
+
+struct Projection {
+  enum class Kind { kIndex, kDense };
+  static constexpr int64_t kInvalid = -1;  // an index removed (e.g. by a replacing trace)
+
+  Kind kind = Kind::kIndex;
+  std::vector<int64_t> indices;  // kIndex
+  std::vector<double> weights;   // kIndex: empty means binary features
+  Vector dense;                  // kDense
+
+  bool binary() const { return kind == Kind::kIndex && weights.empty(); }
+
+  void set_index(size_t n) {
+    kind = Kind::kIndex;
+    indices.resize(n);
+    weights.clear();
+  }
+  void set_weighted(size_t n) {
+    kind = Kind::kIndex;
+    indices.resize(n);
+    weights.resize(n);
+  }
+  void set_dense(Eigen::Index n) {
+    kind = Kind::kDense;
+    indices.clear();
+    weights.clear();
+    if (dense.size() != n) dense.resize(n);
+  }
+  // Sum of squared feature activations (number of valid indices for binary features).
+  double squared_norm() const;
+  bool operator==(const Projection& o) const;
+};
+
+}  // namespace grl

@@ -1,0 +1,44 @@
+// Representations: supervised function approximators read and updated through projections.
+//
+// update(p, delta) moves the prediction at p by delta (for binary features every indexed
+// parameter gets delta and the read is their mean; for weighted or dense features the update is
+// normalised by the squared norm), so write(p, target, alpha) moves it by alpha*(target - value).
+#pragma once
+
+#include "grl/core/configurable.h"
+#include "grl/projectors/projection.h"
+
+namespace grl {
+
+class Trace;
+
+class Representation : public Configurable {
+ public:
+  virtual size_t outputs() const = 0;
+  // All outputs at p (result is resized to outputs()).
+  virtual void read(const Projection& p, Vector* result) const = 0;
+  // Output 0 at p, without allocating.
+  virtual double value(const Projection& p) const = 0;
+  // Moves the prediction at p by delta (one entry per output).
+  virtual void update(const Projection& p, const Vector& delta) = 0;
+  // Moves output 0 at p by delta.
+  virtual void update(const Projection& p, double delta) = 0;
+  // For every trace entry: update(entry, delta * weight).
+  virtual void update(const Trace& trace, double delta);
+  virtual void update(const Trace& trace, const Vector& delta);
+  // Supervised write: moves the prediction alpha of the way to target.
+  virtual void write(const Projection& p, const Vector& target, double alpha = 1.0);
+  // End of a batch of writes (batch learners train here).
+  virtual void finalize() {}
+};
+
+// A representation with an explicit parameter vector (linear, ANN): policy search and save/load
+// work on it.
+class ParameterizedRepresentation : public Representation {
+ public:
+  virtual size_t size() const = 0;
+  virtual Vector params() const = 0;
+  virtual void set_params(const Vector& params) = 0;
+};
+
+}  // namespace grl

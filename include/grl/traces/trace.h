@@ -1,0 +1,28 @@
+// Eligibility traces: a queue of projections, each with the product of the decays added after
+// it (algorithm facts B.3).
+#pragma once
+
+#include <vector>
+
+#include "grl/core/configurable.h"
+#include "grl/projectors/projection.h"
+
+namespace grl {
+
+struct TraceEntry {
+  Projection projection;
+  double weight = 1.0;  // product of the decays of newer entries
+  double decay = 1.0;   // decay this entry was added with
+};
+
+class Trace : public Configurable {
+ public:
+  // Adds `p`; every existing entry's weight is multiplied by `decay`.
+  virtual void add(const Projection& p, double decay) = 0;
+  virtual void clear() = 0;
+  virtual size_t size() const = 0;
+  // Entries in any order (0 <= i < size()).
+  virtual const TraceEntry& entry(size_t i) const = 0;
+};
+
+}  // namespace grl

@@ -1,0 +1,192 @@
+#include "grl/core/configurable.h"
+
+#include <algorithm>
+
+#include "grl/core/log.h"
+#include "grl/core/text.h"
+
+namespace grl {
+
+// --- TypeInfo / Registry ---------------------------------------------------------------------
+
+ConfigurationRequest TypeInfo::request(const std::string& role) const {
+  ConfigurationRequest r;
+  if (request_fn) request_fn(role, &r);
+  return r;
+}
+
+bool TypeInfo::is_a(const std::string& base) const {
+  if (base.empty()) return true;
+  return text::starts_with(name, base);
+}
+
+Registry& Registry::instance() {
+  static Registry registry;
+  return registry;
+}
+
+void Registry::add(TypeInfo info) {
+  const std::string name = info.name;
+  GRL_CHECK(types_.count(name) == 0, "type '" + name + "' registered twice");
+  for (const std::string& alias : info.aliases) {
+    GRL_CHECK(aliases_.count(alias) == 0 || aliases_[alias] == name,
+              "alias '" + alias + "' registered for two types");
+    aliases_[alias] = name;
+  }
+  types_.emplace(name, std::move(info));
+}
+
+const TypeInfo* Registry::find(const std::string& name) const {
+  auto it = types_.find(name);
+  if (it != types_.end()) return &it->second;
+  auto alias = aliases_.find(name);
+  if (alias != aliases_.end()) return &types_.at(alias->second);
+  return nullptr;
+}
+
+const TypeInfo& Registry::resolve(const std::string& name) const {
+  if (const TypeInfo* t = find(name)) return *t;
+  if (name.empty()) throw ConfigError("the type is empty; expected a registered type name");
+  // Shortened names: a unique suffix, preferring matches at a '/' boundary.
+  std::vector<std::string> boundary, plain;
+  auto consider = [&](const std::string& spelling, const std::string& canonical) {
+    if (!text::ends_with(spelling, name)) return;
+    const bool at_boundary =
+        spelling.size() == name.size() || spelling[spelling.size() - name.size() - 1] == '/';
+    auto& list = at_boundary ? boundary : plain;
+    if (std::find(list.begin(), list.end(), canonical) == list.end()) list.push_back(canonical);
+  };
+  for (const auto& [n, info] : types_) consider(n, n);
+  for (const auto& [alias, canonical] : aliases_) consider(alias, canonical);
+  const auto& matches = boundary.empty() ? plain : boundary;
+  if (matches.size() == 1) return types_.at(matches.front());
+  if (matches.size() > 1) {
+    throw ConfigError("type '" + name + "' is ambiguous: it could be " +
+                      text::join(matches, ", ") + "; write the full name");
+  }
+  const std::string hint = text::did_you_mean(name, all_names());
+  throw ConfigError("unknown type '" + name + "'", "", {}, hint);
+}
+
+std::vector<const TypeInfo*> Registry::types() const {
+  std::vector<const TypeInfo*> out;
+  for (const auto& [n, info] : types_) out.push_back(&info);
+  return out;
+}
+
+std::vector<const TypeInfo*> Registry::types_with_prefix(const std::string& prefix) const {
+  std::vector<const TypeInfo*> out;
+  for (const auto& [n, info] : types_)
+    if (text::starts_with(n, prefix)) out.push_back(&info);
+  return out;
+}
+
+std::vector<std::string> Registry::all_names() const {
+  std::vector<std::string> out;
+  for (const auto& [n, info] : types_) out.push_back(n);
+  for (const auto& [alias, canonical] : aliases_) out.push_back(alias);
+  return out;
+}
+
+Registration::Registration(const char* name, const char* description,
+                           std::vector<std::string> aliases, FactoryFn factory,
+                           RequestFn request) {
+  TypeInfo info;
+  info.name = name;
+  info.description = description;
+  info.aliases = std::move(aliases);
+  info.create = std::move(factory);
+  info.request_fn = request;
+  Registry::instance().add(std::move(info));
+}
+
+// --- Configurable ----------------------------------------------------------------------------
+
+void Configurable::attach(const TypeInfo* type, std::string path, std::string role,
+                          uint64_t seed) {
+  type_ = type;
+  path_ = std::move(path);
+  role_ = std::move(role);
+  seed_ = seed;
+  run_ = 0;
+  rng_.seed_with(stream_seed(seed_, path_, 0));
+  config_.set_path(path_);
+}
+
+const TypeInfo& Configurable::type() const {
+  static const TypeInfo kUnregistered{"(unregistered)", "", {}, nullptr, nullptr};
+  return type_ ? *type_ : kUnregistered;
+}
+
+const std::string& Configurable::type_name() const { return type().name; }
+
+std::string Configurable::file_suffix() const {
+  std::string s = "_" + path_;
+  std::replace(s.begin(), s.end(), '/', '_');
+  return s;
+}
+
+ConfigurationRequest Configurable::current_request() const {
+  ConfigurationRequest r = type().request(role_);
+  ConfigurationRequest out;
+  for (ParamSpec p : r) {
+    if (!p.provided()) {
+      if (const Value* v = config_.find(p.name)) p.default_value = *v;
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+void Configurable::walk(const Configuration& message) {
+  std::vector<const Configurable*> visited;
+  walk_impl(message, &visited);
+}
+
+void Configurable::reset(int64_t run) { walk(Configuration{{"action", std::string("reset")}, {"run", run}}); }
+
+void Configurable::walk_impl(const Configuration& message,
+                             std::vector<const Configurable*>* visited) {
+  if (std::find(visited->begin(), visited->end(), this) != visited->end()) return;
+  visited->push_back(this);
+  std::vector<Configurable*> kids;
+  for (const auto& [name, value] : config_.entries()) {
+    // Provided objects (e.g. a state signal) are owned by this object and reached as children.
+    if (auto* c = std::get_if<Configurable*>(&value)) {
+      if (*c) kids.push_back(*c);
+    } else if (auto* l = std::get_if<ObjectList>(&value)) {
+      for (Configurable* x : *l)
+        if (x) kids.push_back(x);
+    }
+  }
+  children(&kids);
+  for (Configurable* kid : kids) kid->walk_impl(message, visited);
+  receive(message);
+}
+
+void Configurable::receive(const Configuration& message) {
+  const std::string action = message.get<std::string>("action", "");
+  if (action == "reset") {
+    run_ = message.get<int64_t>("run", 0);
+    rng_.seed_with(stream_seed(seed_, path_, static_cast<uint64_t>(run_)));
+    reconfigure(message);
+    return;
+  }
+  if (!action.empty()) {
+    reconfigure(message);
+    return;
+  }
+  // A parameter change: apply the keys this object declares as online.
+  const ConfigurationRequest r = type().request(role_);
+  Configuration changed;
+  for (const auto& [name, value] : message.entries()) {
+    const ParamSpec* spec = r.find(name);
+    if (spec == nullptr || spec->mutability != Mutability::kOnline) continue;
+    log::info(path_, name + ": " + config_.str(name) + " -> " + value_to_string(value));
+    config_.set(name, value);
+    changed.set(name, value);
+  }
+  if (!changed.empty()) reconfigure(changed);
+}
+
+}  // namespace grl

@@ -1,0 +1,178 @@
+// environment/modeled and model/dynamical (environment facts 0.2, 0.3).
+#include <cmath>
+#include <iomanip>
+
+#include "grl/core/component.h"
+#include "grl/environments/environment.h"
+#include "grl/misc/exporter.h"
+#include "grl/signals/signal.h"
+
+namespace grl {
+namespace {
+
+// Integrates Dynamics with classic RK4 at a zero-order-hold actuation.
+class DynamicalModel : public Model {
+ public:
+  static void request(const std::string& role, ConfigurationRequest* config) {
+    config->push_back(CRP::Double("control_step", "double.control_step", "Control step time", 0.05).min(0));
+    config->push_back(CRP::Int("integration_steps", "Number of integration steps per control step", 5).min(1));
+    config->push_back(CRP::Obj("dynamics", "dynamics", "Equations of motion"));
+  }
+
+  void configure(Configuration& config) override {
+    control_step_ = config.get<double>("control_step");
+    if (!(control_step_ > 0)) throw ConfigError("control_step must be positive", path());
+    steps_ = config.get<int>("integration_steps");
+    dynamics_ = &config.require<Dynamics>("dynamics");
+  }
+
+  double step(const Vector& state, const Vector& actuation, Vector* next) override {
+    const Eigen::Index n = state.size();
+    if (k1_.size() != n) {
+      k1_.resize(n);
+      k2_.resize(n);
+      k3_.resize(n);
+      k4_.resize(n);
+      tmp_.resize(n);
+    }
+    *next = state;
+    Vector& x = *next;
+    const double h = control_step_ / steps_;
+    for (int s = 0; s < steps_; ++s) {
+      dynamics_->eval(x, actuation, &k1_);
+      k1_ *= h;
+      tmp_ = x + k1_ / 2;
+      dynamics_->eval(tmp_, actuation, &k2_);
+      k2_ *= h;
+      tmp_ = x + k2_ / 2;
+      dynamics_->eval(tmp_, actuation, &k3_);
+      k3_ *= h;
+      tmp_ = x + k3_;
+      dynamics_->eval(tmp_, actuation, &k4_);
+      k4_ *= h;
+      x += (k1_ + 2 * k2_ + 2 * k3_ + k4_) / 6;
+    }
+    return control_step_;
+  }
+
+ private:
+  Dynamics* dynamics_ = nullptr;
+  double control_step_ = 0.05;
+  int steps_ = 5;
+  Vector k1_, k2_, k3_, k4_, tmp_;
+};
+
+GRL_REGISTER_TYPE(DynamicalModel, "model/dynamical",
+                  "State transition model that integrates equations of motion");
+
+class ModeledEnvironment : public Environment {
+ public:
+  static void request(const std::string& role, ConfigurationRequest* config) {
+    config->push_back(CRP::Obj("model", "model", "Environment model"));
+    config->push_back(CRP::Obj("task", "task", "Task to perform in the environment (should match model)"));
+    config->push_back(CRP::Obj("exporter", "exporter",
+                               "Optional exporter for transition log (supports time, state, "
+                               "observation, action, reward, terminal)")
+                          .optional());
+    config->push_back(CRP::Int("discrete_time", "Return a step time of 1 instead of the control step", 1)
+                          .range(0, 1));
+    config->push_back(CRP::Provided("state", "signal/vector.state", "Current state of the model"));
+  }
+
+  void configure(Configuration& config) override {
+    model_ = &config.require<Model>("model");
+    task_ = &config.require<Task>("task");
+    exporter_ = config.object<Exporter>("exporter");
+    discrete_time_ = config.get<bool>("discrete_time");
+    state_signal_ = create_component_as<VectorSignal>(*this, "signal/vector", "state");
+    config.set("state", state_signal_.get());
+    if (exporter_) {
+      exporter_->init({"time", "state", "observation", "action", "reward", "terminal"});
+    }
+  }
+
+  void reconfigure(const Configuration& config) override {
+    if (config.get<std::string>("action", "") == "reset") {
+      learn_time_ = 0;
+      jerk_ = 0;
+      test_started_once_[0] = test_started_once_[1] = false;
+      state_signal_->clear();
+    }
+  }
+
+  void start(int test, Observation* obs) override {
+    test_ = test;
+    task_->start(test, &state_);
+    int terminal;
+    task_->observe(state_, obs, &terminal);
+    actuation_.setZero(task_action_dims());
+    jerk_ = 0;
+    time_ = 0;
+    state_signal_->set(state_);
+    if (exporter_) {
+      exporter_->open(test ? "test" : "learn", test_started_once_[test ? 1 : 0]);
+      test_started_once_[test ? 1 : 0] = true;
+      export_row(obs->v, Vector::Zero(actuation_.size()), 0, 0);
+    }
+  }
+
+  double step(const Vector& action, Observation* obs, double* reward, int* terminal) override {
+    prev_state_ = state_;
+    prev_actuation_ = actuation_;
+    double tau = 0;
+    for (int guard = 0; guard < 1000000; ++guard) {
+      const bool done = task_->actuate(prev_state_, state_, action, &actuation_);
+      tau += model_->step(state_, actuation_, &next_);
+      state_.swap(next_);
+      if (done) break;
+    }
+    task_->observe(state_, obs, terminal);
+    task_->evaluate(prev_state_, action, state_, reward);
+    if (prev_actuation_.size() == actuation_.size())
+      jerk_ += (actuation_ - prev_actuation_).norm() * tau;
+    time_ += tau;
+    if (test_ == 0) learn_time_ += tau;
+    state_signal_->set(state_);
+    if (exporter_) export_row(obs->v, action, *reward, *terminal);
+    return discrete_time_ ? 1.0 : tau;
+  }
+
+  void report(std::ostream& os) const override {
+    os << ' ' << std::setw(15) << std::fixed << std::setprecision(3) << learn_time_ << ' '
+       << std::setw(15) << jerk_;
+  }
+
+ private:
+  Eigen::Index task_action_dims() const {
+    const Value* v = task_->configuration().find("action_dims");
+    return v ? static_cast<Eigen::Index>(std::get<int64_t>(*v)) : 0;
+  }
+
+  void export_row(const Vector& obs, const Vector& action, double reward, int terminal) {
+    row_.resize(6);
+    row_[0] = Vector::Constant(1, time_);
+    row_[1] = state_;
+    row_[2] = obs;
+    row_[3] = action;
+    row_[4] = Vector::Constant(1, reward);
+    row_[5] = Vector::Constant(1, terminal);
+    exporter_->write(row_);
+  }
+
+  Model* model_ = nullptr;
+  Task* task_ = nullptr;
+  Exporter* exporter_ = nullptr;
+  bool discrete_time_ = true;
+  std::unique_ptr<VectorSignal> state_signal_;
+  Vector state_, next_, prev_state_, actuation_, prev_actuation_;
+  std::vector<Vector> row_;
+  double learn_time_ = 0, jerk_ = 0, time_ = 0;
+  int test_ = 0;
+  bool test_started_once_[2] = {false, false};
+};
+
+GRL_REGISTER_TYPE(ModeledEnvironment, "environment/modeled",
+                  "Environment that uses a state transition model internally");
+
+}  // namespace
+}  // namespace grl

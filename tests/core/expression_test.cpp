@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include "core/expression.h"
+#include "grl/core/errors.h"
+
+namespace grl {
+namespace {
+
+Vector eval(const std::string& text) {
+  ExpressionResult r = evaluate_expression(text, [](const std::string& id) -> std::optional<Numeric> {
+    if (id == "dims") return Numeric::of(3.0);
+    if (id == "lo") {
+      Vector v(2);
+      v << -1, -2;
+      return Numeric::of(v);
+    }
+    return std::nullopt;
+  });
+  EXPECT_TRUE(r.numeric()) << text << ": " << r.reason;
+  return r.value.v;
+}
+
+Vector vec(std::initializer_list<double> xs) {
+  Vector v(static_cast<Eigen::Index>(xs.size()));
+  Eigen::Index i = 0;
+  for (double x : xs) v[i++] = x;
+  return v;
+}
+
+TEST(Expression, MultiplicationBindsTighterThanAddition) {
+  EXPECT_EQ(eval("1+2*3"), vec({7}));
+  EXPECT_EQ(eval("(1+2)*3"), vec({9}));
+  EXPECT_EQ(eval("2*3-1"), vec({5}));
+}
+
+TEST(Expression, NegativeNumbersAndExponents) {
+  EXPECT_EQ(eval("-1"), vec({-1}));
+  EXPECT_EQ(eval("0-1"), vec({-1}));
+  EXPECT_EQ(eval("1e-3"), vec({0.001}));
+  EXPECT_EQ(eval("[-3, 3]"), vec({-3, 3}));
+}
+
+TEST(Expression, VectorsBroadcastConcatenateRangeReplicate) {
+  EXPECT_EQ(eval("[1, 2] + 1"), vec({2, 3}));
+  EXPECT_EQ(eval("[1, 2] * [3, 4]"), vec({3, 8}));
+  EXPECT_EQ(eval("[1, 2] ++ [3]"), vec({1, 2, 3}));
+  EXPECT_EQ(eval("0 -- 4"), vec({0, 1, 2, 3}));
+  EXPECT_EQ(eval("[1] ** 3"), vec({1, 1, 1}));
+  EXPECT_EQ(eval("lo ++ [5]"), vec({-1, -2, 5}));
+  EXPECT_EQ(eval("dims+1"), vec({4}));
+}
+
+TEST(Expression, SizeMismatchIsAnError) {
+  EXPECT_THROW(eval("[1, 2] * [1, 2, 3]"), ConfigError);
+}
+
+TEST(Expression, TextIsNotNumeric) {
+  ExpressionResult r = evaluate_expression("hello world", [](const std::string&) { return std::nullopt; });
+  EXPECT_FALSE(r.numeric());
+}
+
+}  // namespace
+}  // namespace grl
