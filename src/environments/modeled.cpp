@@ -36,26 +36,55 @@ class DynamicalModel : public Model {
       tmp_.resize(n);
     }
     *next = state;
-    Vector& x = *next;
-    const double h = control_step_ / steps_;
-    for (int s = 0; s < steps_; ++s) {
-      dynamics_->eval(x, actuation, &k1_);
-      k1_ *= h;
-      tmp_ = x + k1_ / 2;
-      dynamics_->eval(tmp_, actuation, &k2_);
-      k2_ *= h;
-      tmp_ = x + k2_ / 2;
-      dynamics_->eval(tmp_, actuation, &k3_);
-      k3_ *= h;
-      tmp_ = x + k3_;
-      dynamics_->eval(tmp_, actuation, &k4_);
-      k4_ *= h;
-      x += (k1_ + 2 * k2_ + 2 * k3_ + k4_) / 6;
+    switch (n) {  // fixed sizes let the compiler unroll the vector arithmetic
+      case 1: integrate<1>(next, actuation); break;
+      case 2: integrate<2>(next, actuation); break;
+      case 3: integrate<3>(next, actuation); break;
+      case 4: integrate<4>(next, actuation); break;
+      case 5: integrate<5>(next, actuation); break;
+      case 6: integrate<6>(next, actuation); break;
+      case 7: integrate<7>(next, actuation); break;
+      case 8: integrate<8>(next, actuation); break;
+      default: integrate<0>(next, actuation); break;
     }
     return control_step_;
   }
 
  private:
+  // Classic RK4 with k_i = h f(.), in the facts' order of operations (so that the time
+  // component accumulates exactly as in the reference). N = 0: any size.
+  template <Eigen::Index N>
+  void integrate(Vector* next, const Vector& actuation) {
+    Vector& x = *next;
+    const Eigen::Index n = N == 0 ? x.size() : N;
+    const double h = control_step_ / steps_;
+    double* xs = x.data();
+    double* t = tmp_.data();
+    double *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();
+    for (int s = 0; s < steps_; ++s) {
+      dynamics_->eval(x, actuation, &k1_);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        k1[i] *= h;
+        t[i] = xs[i] + k1[i] / 2;
+      }
+      dynamics_->eval(tmp_, actuation, &k2_);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        k2[i] *= h;
+        t[i] = xs[i] + k2[i] / 2;
+      }
+      dynamics_->eval(tmp_, actuation, &k3_);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        k3[i] *= h;
+        t[i] = xs[i] + k3[i];
+      }
+      dynamics_->eval(tmp_, actuation, &k4_);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        k4[i] *= h;
+        xs[i] += (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) / 6;
+      }
+    }
+  }
+
   Dynamics* dynamics_ = nullptr;
   double control_step_ = 0.05;
   int steps_ = 5;

@@ -1,7 +1,11 @@
 // projector/tile_coding (algorithm facts B.1): hashed tile coding after Sutton's tiles, with
 // asymmetric offsets and a MurmurHash2-style hash of the integer tile coordinates.
+#include <array>
+#include <atomic>
 #include <climits>
+#include <thread>
 #include <cmath>
+#include <cstring>
 
 #include "grl/core/sparse_map.h"
 #include "grl/core/text.h"
@@ -52,17 +56,32 @@ class TileCodingProjector : public Projector {
       wrap_[static_cast<size_t>(i)] = static_cast<int64_t>(rounded);
     }
     quantized_.resize(static_cast<size_t>(n));
-    coords_.resize(static_cast<size_t>(n) + 1);
+    residue_.resize(static_cast<size_t>(n));
+    step_.resize(static_cast<size_t>(n));
+    for (size_t i = 0; i < static_cast<size_t>(n); ++i) step_[i] = static_cast<int64_t>(1 + 2 * i) % tilings_;
+    power_of_two_ = (memory_ & (memory_ - 1)) == 0;
+    small_wrap_ = false;
+    for (int64_t w : wrap_) small_wrap_ = small_wrap_ || (w != 0 && w < tilings_);
+    fastmod_m_ = UINT64_MAX / static_cast<uint64_t>(memory_) + 1;
     claims_.clear();
+    clear_cache();
   }
 
   void reconfigure(const Configuration& config) override {
-    if (config.get<std::string>("action", "") == "reset") claims_.clear();
+    if (config.get<std::string>("action", "") == "reset") {
+      claims_.clear();
+      clear_cache();
+    }
   }
 
   size_t memory() const override { return static_cast<size_t>(memory_); }
 
   void project(const Vector& in, Projection* out) const override { project(in, out, safe_ >= 1); }
+
+  // Learners project the same inputs several times per step (a Q policy projects every action at
+  // the next state, SARSA then projects the chosen one, and projects it again as the previous
+  // pair one step later), so the last few projections are kept. Only without collision
+  // detection (a pure function of the input), and only for the first thread that projects.
 
   void project(const Vector& in, const std::vector<Vector>& variants,
                std::vector<Projection>* out) const override {
@@ -78,57 +97,154 @@ class TileCodingProjector : public Projector {
   }
 
  private:
+  // All tilings in one pass without divisions: for tiling j the offset of dimension i is
+  // j(1 + 2i), so the residue (q_i - j(1 + 2i)) mod T is updated incrementally. The kernel is
+  // instantiated per input dimension so that its state stays in registers.
   void project(const Vector& in, Projection* out, bool claim) const {
-    const size_t n = quantized_.size();
+    const size_t n = static_cast<size_t>(scale_.size());
     if (static_cast<size_t>(in.size()) != n) {
       throw ConfigError("input has " + std::to_string(in.size()) + " dimensions but 'resolution' has " +
                             std::to_string(n),
                         path());
     }
-    for (size_t i = 0; i < n; ++i) {
-      double q = std::floor(in[static_cast<Eigen::Index>(i)] * scale_[static_cast<Eigen::Index>(i)]);
-      if (!(q >= -1e15)) q = q > 0 ? 1e15 : -1e15;  // NaN and huge values stay defined
-      if (q > 1e15) q = 1e15;
-      quantized_[i] = static_cast<int64_t>(q);
-    }
-    out->set_index(static_cast<size_t>(tilings_));
-    const int64_t t = tilings_;
-    for (int64_t j = 0; j < t; ++j) {
-      for (size_t i = 0; i < n; ++i) {
-        const int64_t b = j * static_cast<int64_t>(1 + 2 * i);
-        const int64_t q = quantized_[i];
-        int64_t c = q - positive_mod(q - b, t);
-        if (wrap_[i] != 0) c = positive_mod(c, wrap_[i]);
-        coords_[i] = static_cast<uint32_t>(static_cast<int32_t>(c));
+    const bool cached = safe_ == 0 && owns_cache();
+    uint64_t key = 0;
+    if (cached) {
+      key = input_key(in);
+      for (const CacheEntry& e : cache_) {
+        if (e.key == key && e.valid && e.input.size() == in.size() && e.input == in) {
+          out->set_index(e.indices.size());
+          std::copy(e.indices.begin(), e.indices.end(), out->indices.begin());
+          return;
+        }
       }
-      coords_[n] = static_cast<uint32_t>(j);
-      const uint32_t h = hash(coords_.data(), n + 1);
-      int64_t index = static_cast<int64_t>(h % static_cast<uint64_t>(memory_));
-      if (safe_ > 0) index = probe(h, index, claim);
-      out->indices[static_cast<size_t>(j)] = index;
     }
+    compute(in, out, claim);
+    if (cached) {
+      CacheEntry& e = cache_[cache_next_];
+      cache_next_ = (cache_next_ + 1) % cache_.size();
+      e.input = in;
+      e.indices = out->indices;
+      e.key = key;
+      e.valid = true;
+    }
+  }
+
+  static uint64_t input_key(const Vector& in) {
+    uint64_t k = static_cast<uint64_t>(in.size());
+    for (Eigen::Index i = 0; i < in.size(); ++i) {
+      uint64_t bits;
+      std::memcpy(&bits, in.data() + i, sizeof(bits));
+      k = (k ^ bits) * 0x9E3779B97F4A7C15ULL;
+    }
+    return k;
+  }
+
+  bool owns_cache() const {
+    const std::thread::id me = std::this_thread::get_id();
+    std::thread::id owner = cache_owner_.load(std::memory_order_relaxed);
+    if (owner == me) return true;
+    if (owner == std::thread::id() &&
+        cache_owner_.compare_exchange_strong(owner, me, std::memory_order_relaxed))
+      return true;
+    return false;
+  }
+
+  void clear_cache() const {
+    for (CacheEntry& e : cache_) e.valid = false;
+  }
+
+  void compute(const Vector& in, Projection* out, bool claim) const {
+    const size_t n = static_cast<size_t>(scale_.size());
+    out->set_index(static_cast<size_t>(tilings_));
+    switch (n) {
+      case 1: return kernel<1>(in, out->indices.data(), claim);
+      case 2: return kernel<2>(in, out->indices.data(), claim);
+      case 3: return kernel<3>(in, out->indices.data(), claim);
+      case 4: return kernel<4>(in, out->indices.data(), claim);
+      case 5: return kernel<5>(in, out->indices.data(), claim);
+      case 6: return kernel<6>(in, out->indices.data(), claim);
+      case 7: return kernel<7>(in, out->indices.data(), claim);
+      case 8: return kernel<8>(in, out->indices.data(), claim);
+      default: return kernel<0>(in, out->indices.data(), claim);
+    }
+  }
+
+  // N = 0: any dimension (uses the member buffers). Coordinates are hashed as they are formed.
+  template <size_t N>
+  void kernel(const Vector& in, int64_t* indices, bool claim) const {
+    constexpr size_t kMax = N == 0 ? 1 : N;
+    constexpr uint32_t m = 0x5bd1e995;
+    const size_t n = N == 0 ? static_cast<size_t>(scale_.size()) : N;
+    int64_t base_local[kMax], residue_local[kMax], wrap_local[kMax], step_local[kMax];
+    int64_t* base = N == 0 ? quantized_.data() : base_local;
+    int64_t* residue = N == 0 ? residue_.data() : residue_local;
+    const int64_t* wrap = N == 0 ? wrap_.data() : wrap_local;
+    const int64_t* step = N == 0 ? step_.data() : step_local;
+    const int64_t t = tilings_;
+    for (size_t i = 0; i < n; ++i) {
+      if constexpr (N != 0) {
+        wrap_local[i] = wrap_[i];
+        step_local[i] = step_[i];
+      }
+      double d = std::floor(in[static_cast<Eigen::Index>(i)] * scale_[static_cast<Eigen::Index>(i)]);
+      if (!(d >= -1e15)) d = -1e15;  // NaN and huge values stay defined
+      if (d > 1e15) d = 1e15;
+      const int64_t q = static_cast<int64_t>(d);
+      residue[i] = positive_mod(q, t);
+      // Coordinate c = q - residue, taken modulo the wrap when the dimension wraps; with
+      // base = q mod W one conditional add of W restores the range (W >= T).
+      base[i] = wrap[i] != 0 ? positive_mod(q, wrap[i]) : q;
+    }
+    const uint32_t h0 = 449u ^ static_cast<uint32_t>(n + 1);
+    const bool small_wrap = small_wrap_, power_of_two = power_of_two_;
+    const bool safe = safe_ > 0;
+    const uint64_t mask = static_cast<uint64_t>(memory_) - 1;
+    for (int64_t j = 0; j < t; ++j) {
+      uint32_t h = h0;
+#pragma GCC unroll 8
+      for (size_t i = 0; i < n; ++i) {
+        const int64_t r = residue[i];
+        int64_t c = base[i] - r;
+        if (small_wrap) [[unlikely]] {
+          while (c < 0 && wrap[i] != 0) c += wrap[i];
+        } else {
+          c += wrap[i] & -static_cast<int64_t>(c < 0);
+        }
+        uint32_t k = static_cast<uint32_t>(static_cast<int32_t>(c));
+        k *= m;
+        k ^= k >> 24;
+        k *= m;
+        h *= m;
+        h ^= k;
+        const int64_t next = r - step[i];
+        residue[i] = next + (t & -static_cast<int64_t>(next < 0));
+      }
+      uint32_t k = static_cast<uint32_t>(j);
+      k *= m;
+      k ^= k >> 24;
+      k *= m;
+      h *= m;
+      h ^= k;
+      h ^= h >> 13;
+      h *= m;
+      h ^= h >> 15;
+      int64_t index = static_cast<int64_t>(power_of_two ? (h & mask) : reduce(h));
+      if (safe) [[unlikely]] index = probe(h, index, claim);
+      indices[j] = index;
+    }
+  }
+
+  // h mod memory, exactly, with a multiplication instead of a division (Lemire's fastmod).
+  uint64_t reduce(uint32_t h) const {
+    if (power_of_two_) return h & (static_cast<uint64_t>(memory_) - 1);
+    const uint64_t low = fastmod_m_ * h;
+    return static_cast<uint64_t>((static_cast<unsigned __int128>(low) * static_cast<uint64_t>(memory_)) >> 64);
   }
 
   static int64_t positive_mod(int64_t a, int64_t m) {
     int64_t r = a % m;
     return r < 0 ? r + m : r;
-  }
-
-  static uint32_t hash(const uint32_t* k, size_t n) {
-    const uint32_t m = 0x5bd1e995;
-    uint32_t h = 449u ^ static_cast<uint32_t>(n);
-    for (size_t i = 0; i < n; ++i) {
-      uint32_t x = k[i];
-      x *= m;
-      x ^= x >> 24;
-      x *= m;
-      h *= m;
-      h ^= x;
-    }
-    h ^= h >> 13;
-    h *= m;
-    h ^= h >> 15;
-    return h;
   }
 
   // Collision detection: linear probing in a table of claimed hashes.
@@ -143,17 +259,28 @@ class TileCodingProjector : public Projector {
       if (*e == stored) return index;
       index = index + 1 == memory_ ? 0 : index + 1;
     }
-    return static_cast<int64_t>(h % static_cast<uint64_t>(memory_));  // table full
+    return static_cast<int64_t>(reduce(h));  // table full
   }
 
   int tilings_ = 16, safe_ = 0;
   int64_t memory_ = 8388608;
   Vector scale_;
   std::vector<int64_t> wrap_;
-  mutable std::vector<int64_t> quantized_;
-  mutable std::vector<uint32_t> coords_;
+  std::vector<int64_t> step_;
+  bool power_of_two_ = false, small_wrap_ = false;
+  uint64_t fastmod_m_ = 1;
+  mutable std::vector<int64_t> quantized_, residue_;
   mutable Vector joined_;
   mutable SparseMap<int64_t> claims_;
+  struct CacheEntry {
+    Vector input;
+    std::vector<int64_t> indices;
+    uint64_t key = 0;
+    bool valid = false;
+  };
+  mutable std::array<CacheEntry, 8> cache_;
+  mutable size_t cache_next_ = 0;
+  mutable std::atomic<std::thread::id> cache_owner_{};
 };
 
 GRL_REGISTER_TYPE(TileCodingProjector, "projector/tile_coding", "Hashed tile coding projector",

@@ -61,7 +61,10 @@ class LinearRepresentation : public ParameterizedRepresentation {
   size_t outputs() const override { return outputs_; }
   size_t size() const override { return memory_ * outputs_; }
 
-  double value(const Projection& p) const override { return clamp(raw(p, 0), 0); }
+  double value(const Projection& p) const override {
+    if (outputs_ == 1 && p.binary() && !clamped_ && !p.indices.empty()) return binary_sum(p) / static_cast<double>(p.indices.size());
+    return clamp(raw(p, 0), 0);
+  }
 
   void read(const Projection& p, Vector* result) const override {
     if (static_cast<size_t>(result->size()) != outputs_) result->resize(static_cast<Eigen::Index>(outputs_));
@@ -118,7 +121,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
   }
 
   double initial(size_t k) const {
-    const size_t o = k % outputs_;
+    const size_t o = outputs_ == 1 ? 0 : k % outputs_;
     const double lo = init_min_[static_cast<Eigen::Index>(o)], hi = init_max_[static_cast<Eigen::Index>(o)];
     return lo + (hi - lo) * hash_uniform(key_, k);
   }
@@ -131,15 +134,31 @@ class LinearRepresentation : public ParameterizedRepresentation {
 
   double& ref(size_t k) {
     if (dense_mode_) return dense_[k];
-    return sparse_.insert(static_cast<int64_t>(k), initial(k));
+    return sparse_.insert_with(static_cast<int64_t>(k), [&] { return initial(k); });
   }
 
   void check_index(int64_t i) const {
-    if (i < 0 || static_cast<size_t>(i) >= memory_) {
-      throw ConfigError("feature index " + std::to_string(i) + " is outside the memory (" +
-                            std::to_string(memory_) + "); make 'memory' match the projector",
-                        path());
+    if (static_cast<uint64_t>(i) >= memory_ && i != Projection::kInvalid) [[unlikely]] index_error(i);
+  }
+
+  [[noreturn, gnu::noinline, gnu::cold]] void index_error(int64_t i) const {
+    throw ConfigError("feature index " + std::to_string(i) + " is outside the memory (" +
+                          std::to_string(memory_) + "); make 'memory' match the projector",
+                      path());
+  }
+
+  // Sum of the parameters at the valid indices of a binary projection (one output).
+  double binary_sum(const Projection& p) const {
+    if (p.indices.empty()) return 0;
+    for (int64_t i : p.indices) check_index(i);
+    if (dense_mode_) {
+      double s = 0;
+      for (int64_t i : p.indices)
+        if (i != Projection::kInvalid) s += dense_[static_cast<size_t>(i)];
+      return s;
     }
+    return sparse_.sum(p.indices.data(), p.indices.size(),
+                       [this](int64_t k) { return initial(static_cast<size_t>(k)); });
   }
 
   double raw(const Projection& p, size_t o) const {
@@ -183,6 +202,18 @@ class LinearRepresentation : public ParameterizedRepresentation {
       return;
     }
     if (p.weights.empty()) {
+      if (!limit_ && outputs_ == 1) {  // the common case: binary features, one output
+        for (int64_t i : p.indices) check_index(i);
+        if (dense_mode_) {
+          double* w = dense_.data();
+          for (int64_t i : p.indices)
+            if (i != Projection::kInvalid) w[i] += delta;
+        } else {
+          sparse_.add(p.indices.data(), p.indices.size(), delta,
+                      [this](int64_t k) { return initial(static_cast<size_t>(k)); });
+        }
+        return;
+      }
       for (int64_t i : p.indices) {
         if (i == Projection::kInvalid) continue;
         check_index(i);

@@ -2,7 +2,7 @@
 // weight of an entry is the product of the decays added after it. Entries whose weight falls
 // below a threshold are dropped, so the queue stays short (9 entries at gamma*lambda = 0.63).
 #include <algorithm>
-#include <numeric>
+#include <cstdint>
 
 #include "grl/traces/trace.h"
 
@@ -28,17 +28,7 @@ class EnumeratedTrace : public Trace {
     }
     if (count_ == ring_.size()) grow();
     TraceEntry& entry = at(count_);
-    if (replacing_ && p.kind == Projection::Kind::kIndex) {
-      entry.projection.kind = Projection::Kind::kIndex;
-      entry.projection.indices = sorted_indices_;
-      entry.projection.weights = sorted_weights_;
-      entry.projection.dense.resize(0);
-    } else {
-      entry.projection.kind = p.kind;
-      entry.projection.indices = p.indices;
-      entry.projection.weights = p.weights;
-      if (p.kind == Projection::Kind::kDense) entry.projection.dense = p.dense;
-    }
+    entry.projection.assign(p);
     entry.weight = 1.0;
     entry.decay = decay;
     ++count_;
@@ -69,40 +59,41 @@ class EnumeratedTrace : public Trace {
     head_ = 0;
   }
 
-  // The incoming indices in ascending order (with their weights), for merging.
+  // The incoming indices in a small open-addressing set, so that older entries can drop the
+  // indices they share with the new projection in one pass.
   void sort_incoming(const Projection& p) {
     const size_t n = p.indices.size();
-    order_.resize(n);
-    std::iota(order_.begin(), order_.end(), size_t(0));
-    std::sort(order_.begin(), order_.end(), [&](size_t a, size_t b) { return p.indices[a] < p.indices[b]; });
-    sorted_indices_.resize(n);
-    sorted_weights_.resize(p.weights.size());
-    for (size_t k = 0; k < n; ++k) {
-      sorted_indices_[k] = p.indices[order_[k]];
-      if (!p.weights.empty()) sorted_weights_[k] = p.weights[order_[k]];
+    size_t cap = 16;
+    while (cap < 2 * n) cap *= 2;
+    set_.assign(cap, Projection::kInvalid);
+    set_mask_ = cap - 1;
+    for (int64_t idx : p.indices) {
+      if (idx == Projection::kInvalid) continue;
+      size_t s = slot(idx);
+      while (set_[s] != Projection::kInvalid && set_[s] != idx) s = (s + 1) & set_mask_;
+      set_[s] = idx;
+    }
+  }
+
+  size_t slot(int64_t idx) const {
+    return static_cast<size_t>((static_cast<uint64_t>(idx) * 0x9E3779B97F4A7C15ULL) >> 40) & set_mask_;
+  }
+
+  bool incoming(int64_t idx) const {
+    size_t s = slot(idx);
+    while (true) {
+      const int64_t v = set_[s];
+      if (v == idx) return true;
+      if (v == Projection::kInvalid) return false;
+      s = (s + 1) & set_mask_;
     }
   }
 
   // Replacing traces: a feature's eligibility comes only from its most recent visit, so older
-  // entries lose the indices the new projection shares with them. Both lists are sorted
-  // (invalidated entries are skipped).
+  // entries lose the indices the new projection shares with them.
   void remove_shared(Projection* old) const {
-    auto& idx = old->indices;
-    size_t a = 0, b = 0;
-    while (a < idx.size() && b < sorted_indices_.size()) {
-      if (idx[a] == Projection::kInvalid) {
-        ++a;
-        continue;
-      }
-      if (sorted_indices_[b] == Projection::kInvalid || sorted_indices_[b] < idx[a]) {
-        ++b;
-      } else if (idx[a] < sorted_indices_[b]) {
-        ++a;
-      } else {
-        idx[a] = Projection::kInvalid;
-        ++a;
-      }
-    }
+    for (int64_t& idx : old->indices)
+      if (idx != Projection::kInvalid && incoming(idx)) idx = Projection::kInvalid;
   }
 
   bool replacing_;
@@ -110,9 +101,8 @@ class EnumeratedTrace : public Trace {
   std::vector<TraceEntry> ring_;
   size_t head_ = 0, count_ = 0;
   double total_decay_ = 1.0;
-  std::vector<size_t> order_;
-  std::vector<int64_t> sorted_indices_;
-  std::vector<double> sorted_weights_;
+  std::vector<int64_t> set_;
+  size_t set_mask_ = 15;
 };
 
 class ReplacingTrace : public EnumeratedTrace {

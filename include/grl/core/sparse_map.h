@@ -1,6 +1,7 @@
 // An open-addressing hash map from non-negative 64-bit keys to values, for memories that are
 // large in principle but sparsely used (a 2^26-entry tile-coding table of which a run touches a
-// few thousand entries). Lookups do not allocate; inserts allocate only when the table doubles.
+// few thousand entries). Keys and values share a slot (one cache line per lookup). Lookups do
+// not allocate; inserts allocate only when the table doubles.
 #pragma once
 
 #include <cstdint>
@@ -16,76 +17,123 @@ class SparseMap {
   const V* find(int64_t key) const {
     size_t i = slot(key);
     while (true) {
-      const int64_t k = keys_[i];
-      if (k == key) return &values_[i];
-      if (k < 0) return nullptr;
+      const Slot& s = slots_[i];
+      if (s.key == key) return &s.value;
+      if (s.key < 0) return nullptr;
       i = (i + 1) & mask_;
     }
   }
 
-  V* find(int64_t key) {
-    return const_cast<V*>(static_cast<const SparseMap*>(this)->find(key));
-  }
+  V* find(int64_t key) { return const_cast<V*>(static_cast<const SparseMap*>(this)->find(key)); }
 
   // The value for `key`, inserting `init` if absent.
   V& insert(int64_t key, const V& init, bool* created = nullptr) {
-    if ((size_ + 1) * 2 > keys_.size()) grow();
+    return insert_with(key, [&] { return init; }, created);
+  }
+
+  // The value for `key`, inserting make() if absent (make is only called for new keys).
+  template <class Make>
+  V& insert_with(int64_t key, Make make, bool* created = nullptr) {
     size_t i = slot(key);
     while (true) {
-      const int64_t k = keys_[i];
-      if (k == key) {
+      Slot& s = slots_[i];
+      if (s.key == key) {
         if (created) *created = false;
-        return values_[i];
+        return s.value;
       }
-      if (k < 0) {
-        keys_[i] = key;
-        values_[i] = init;
-        ++size_;
-        if (created) *created = true;
-        return values_[i];
-      }
+      if (s.key < 0) break;
       i = (i + 1) & mask_;
+    }
+    if ((size_ + 1) * 2 > slots_.size()) {
+      grow();
+      return insert_with(key, make, created);
+    }
+    slots_[i].key = key;
+    slots_[i].value = make();
+    ++size_;
+    if (created) *created = true;
+    return slots_[i].value;
+  }
+
+  // Sum of the values at `keys` (negative keys are skipped); absent keys contribute init(key).
+  template <class Init>
+  V sum(const int64_t* keys, size_t n, Init init) const {
+    const Slot* slots = slots_.data();
+    const size_t mask = mask_;
+    const unsigned shift = shift_;
+    V total = V();
+    for (size_t j = 0; j < n; ++j) {
+      const int64_t key = keys[j];
+      if (key < 0) continue;
+      size_t i = static_cast<size_t>((static_cast<uint64_t>(key) * kGolden) >> shift);
+      while (true) {
+        const Slot& s = slots[i];
+        if (s.key == key) {
+          total += s.value;
+          break;
+        }
+        if (s.key < 0) {
+          total += init(key);
+          break;
+        }
+        i = (i + 1) & mask;
+      }
+    }
+    return total;
+  }
+
+  // Adds `delta` to the values at `keys` (negative keys are skipped), inserting init(key) first
+  // for absent keys.
+  template <class Init>
+  void add(const int64_t* keys, size_t n, V delta, Init init) {
+    for (size_t j = 0; j < n; ++j) {
+      const int64_t key = keys[j];
+      if (key < 0) continue;
+      insert_with(key, [&] { return init(key); }) += delta;
     }
   }
 
   size_t size() const { return size_; }
-  size_t capacity() const { return keys_.size(); }
-  size_t bytes() const { return keys_.size() * (sizeof(int64_t) + sizeof(V)); }
+  size_t capacity() const { return slots_.size(); }
+  size_t bytes() const { return slots_.size() * sizeof(Slot); }
   void clear() { init(10); }
 
   template <class F>
   void for_each(F f) const {
-    for (size_t i = 0; i < keys_.size(); ++i)
-      if (keys_[i] >= 0) f(keys_[i], values_[i]);
+    for (const Slot& s : slots_)
+      if (s.key >= 0) f(s.key, s.value);
   }
 
  private:
+  static constexpr uint64_t kGolden = 0x9E3779B97F4A7C15ULL;
+  struct Slot {
+    int64_t key = -1;
+    V value = V();
+  };
+
   void init(unsigned bits) {
     bits_ = bits;
-    keys_.assign(size_t(1) << bits, -1);
-    values_.assign(size_t(1) << bits, V());
-    mask_ = keys_.size() - 1;
+    shift_ = 64 - bits;
+    slots_.assign(size_t(1) << bits, Slot());
+    mask_ = slots_.size() - 1;
     size_ = 0;
   }
 
   size_t slot(int64_t key) const {
-    return static_cast<size_t>((static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ULL) >> (64 - bits_));
+    return static_cast<size_t>((static_cast<uint64_t>(key) * kGolden) >> shift_);
   }
 
   void grow() {
-    std::vector<int64_t> keys;
-    std::vector<V> values;
-    keys.swap(keys_);
-    values.swap(values_);
+    std::vector<Slot> old;
+    old.swap(slots_);
     init(bits_ + 1);
-    for (size_t i = 0; i < keys.size(); ++i)
-      if (keys[i] >= 0) insert(keys[i], values[i]);
+    for (const Slot& s : old)
+      if (s.key >= 0) insert(s.key, s.value);
   }
 
-  std::vector<int64_t> keys_;
-  std::vector<V> values_;
+  std::vector<Slot> slots_;
   size_t mask_ = 0, size_ = 0;
-  unsigned bits_ = 10;
+  unsigned bits_ = 10, shift_ = 54;
 };
 
 }  // namespace grl

@@ -37,6 +37,13 @@ struct Projection {
     weights.clear();
     if (dense.size() != n) dense.resize(n);
   }
+  // Copies without allocating when capacities suffice.
+  void assign(const Projection& o) {
+    kind = o.kind;
+    indices = o.indices;
+    weights = o.weights;
+    if (o.kind == Kind::kDense) dense = o.dense;
+  }
   // Sum of squared feature activations (number of valid indices for binary features).
   double squared_norm() const;
   bool operator==(const Projection& o) const;
