@@ -18,6 +18,10 @@ struct Projection {
   std::vector<int64_t> indices;  // kIndex
   std::vector<double> weights;   // kIndex: empty means binary features
   Vector dense;                  // kDense
+  // The projected input, kept by sample projectors (projector/sample/*): their indices refer to
+  // stored samples, and sample-based representations (representation/llr) store new samples at
+  // the query point. Empty for every other projector.
+  Vector query;
 
   bool binary() const { return kind == Kind::kIndex && weights.empty(); }
 
