@@ -2,32 +2,36 @@
 // warm: counted by replacing the global operator new for this test binary.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <new>
+#include <cstddef>
 
 #include "grl/projectors/sample.h"
 #include "grl/representations/representation.h"
 #include "support/test_util.h"
 
+// Every heap allocation goes through malloc (operator new and Eigen's allocator both call it):
+// the test binary interposes malloc and friends, forwarding to glibc and counting while enabled.
 namespace {
 thread_local bool counting = false;
 thread_local size_t allocations = 0;
 }  // namespace
 
-void* operator new(std::size_t n) {
+extern "C" {
+void* __libc_malloc(size_t n);
+void* __libc_calloc(size_t n, size_t size);
+void* __libc_realloc(void* p, size_t n);
+void* malloc(size_t n) {
   if (counting) ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
+  return __libc_malloc(n);
 }
-void* operator new[](std::size_t n) {
+void* calloc(size_t n, size_t size) {
   if (counting) ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
+  return __libc_calloc(n, size);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void* realloc(void* p, size_t n) {
+  if (counting) ++allocations;
+  return __libc_realloc(p, n);
+}
+}
 
 namespace grl {
 namespace {
@@ -49,6 +53,12 @@ Vector vec(std::initializer_list<double> v) {
   Eigen::Index i = 0;
   for (double x : v) r[i++] = x;
   return r;
+}
+
+TEST(Allocation, TheCounterSeesAllocations) {
+  std::vector<Vector> sink;
+  sink.reserve(3);
+  EXPECT_EQ(allocations_of([&] { sink.emplace_back(5); }), 1u);
 }
 
 TEST(Allocation, ProjectorsDoNotAllocatePerProjection) {
