@@ -145,6 +145,9 @@ class GaussianRbfProjector : public GridRbfProjector {
     lo_.resize(dims_);
     hi_.resize(dims_);
     at_.resize(dims_);
+    span_ = static_cast<size_t>(2 * std::ceil(radius_) + 2);
+    e2_.resize(dims_ * span_);
+    factor_.resize(dims_ * span_);
     size_t box = 1;
     for (size_t d = 0; d < dims_; ++d) {
       box *= static_cast<size_t>(std::min<double>(static_cast<double>(steps_[d]), 2 * std::floor(radius_) + 2));
@@ -156,6 +159,8 @@ class GaussianRbfProjector : public GridRbfProjector {
   void project(const Vector& in, Projection* out) const override {
     locate(in);
     out->set_weighted(0);
+    // Per dimension, the squared grid distances and Gaussian factors of the centers in range:
+    // exp(-d^2 / sigma^2) is the product of the per-dimension factors.
     for (size_t d = 0; d < dims_; ++d) {
       const double u = grid_[d];
       if (std::isnan(u)) return;
@@ -163,18 +168,26 @@ class GaussianRbfProjector : public GridRbfProjector {
       hi_[d] = std::min<int64_t>(steps_[d] - 1, static_cast<int64_t>(std::floor(std::min(u + radius_, 1e15))));
       if (lo_[d] > hi_[d]) return;
       at_[d] = lo_[d];
+      double* e2 = &e2_[d * span_];
+      double* f = &factor_[d * span_];
+      for (int64_t c = lo_[d]; c <= hi_[d]; ++c) {
+        const double e = u - static_cast<double>(c);
+        e2[c - lo_[d]] = e * e;
+        f[c - lo_[d]] = std::exp(-e * e / sigma2_);
+      }
     }
     while (true) {
-      double d2 = 0;
+      double d2 = 0, w = 1;
       int64_t index = 0;
       for (size_t d = 0; d < dims_; ++d) {
-        const double e = grid_[d] - static_cast<double>(at_[d]);
-        d2 += e * e;
+        const size_t k = d * span_ + static_cast<size_t>(at_[d] - lo_[d]);
+        d2 += e2_[k];
+        w *= factor_[k];
         index += at_[d] * stride_[d];
       }
       if (d2 < radius2_) {
         out->indices.push_back(index);  // capacity is kept between calls
-        out->weights.push_back(std::exp(-d2 / sigma2_));
+        out->weights.push_back(w);
       }
       size_t d = 0;
       while (d < dims_ && ++at_[d] > hi_[d]) at_[d] = lo_[d], ++d;
@@ -184,7 +197,9 @@ class GaussianRbfProjector : public GridRbfProjector {
 
  private:
   double sigma2_ = 1, radius2_ = 0, radius_ = 0;
+  size_t span_ = 1;
   mutable std::vector<int64_t> lo_, hi_, at_;
+  mutable std::vector<double> e2_, factor_;
 };
 
 GRL_REGISTER_TYPE(TriangleRbfProjector, "projector/rbf",
