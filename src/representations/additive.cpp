@@ -3,8 +3,8 @@
 // `learning` chooses which of them learns: 1 or 2 only that one, 0 both. Learning moves the sum:
 // write(p, target, alpha) and update(p, delta) give the learning representation the residual
 // (target minus the other's output), and with both learning each takes half of the correction,
-// so one write with alpha = 1 moves the sum to the target in every case. (The reference wrote the
-// full target into each learning representation, which double-counts when both learn.)
+// so one write with alpha = 1 moves the sum to the target in every case (writing the full target
+// into both would double-count the correction).
 // Each sub-representation saves, loads and resets itself.
 #include "grl/representations/representation.h"
 
