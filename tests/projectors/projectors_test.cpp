@@ -270,6 +270,12 @@ TEST(NormalizingPreProjector, MapsTheBoxOntoTheUnitCube) {
   b.projector->project(vec({1, 12.5}), &p);
   EXPECT_NEAR(p.dense[0], 0.75, 1e-15);
   EXPECT_NEAR(p.dense[1], 0.25, 1e-15);
+  Rng rng(9);
+  for (int t = 0; t < 100; ++t) {
+    b.projector->project(vec({rng.uniform(-2, 2), rng.uniform(10, 20)}), &p);
+    EXPECT_GE(p.dense.minCoeff(), 0);
+    EXPECT_LE(p.dense.maxCoeff(), 1);
+  }
 }
 
 TEST(PeakedPreProjector, WarpsAroundTheCenter) {

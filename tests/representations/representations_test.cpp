@@ -137,6 +137,12 @@ double net(const Vector& w, const Vector& x) {
   return y;
 }
 
+Vector start_weights_for_index_test() {
+  Vector w(13);
+  for (int k = 0; k < 13; ++k) w[k] = 0.2 * std::cos(0.5 + k);
+  return w;
+}
+
 std::unique_ptr<ConfigTree> ann(double eta) {
   return testing::build("representation:\n  type: representation/parameterized/ann\n  inputs: 2\n  outputs: 1\n"
                         "  hiddens: [3]\n  eta: " + std::to_string(eta) + "\n");
@@ -156,6 +162,21 @@ TEST(AnnRepresentation, ForwardPassMatchesAnIndependentImplementation) {
   tree->get<Representation>("representation")->reset();
   EXPECT_LE(r->params().cwiseAbs().maxCoeff(), 0.01);
   EXPECT_GT(r->params().cwiseAbs().maxCoeff(), 0);
+}
+
+TEST(AnnRepresentation, IndexProjectionsAreReadAsSparseInputs) {
+  auto tree = ann(0.5);
+  auto* r = tree->get<ParameterizedRepresentation>("representation");
+  const Vector w = start_weights_for_index_test();
+  r->set_params(w);
+  Projection p;
+  p.set_weighted(1);
+  p.indices[0] = 1;
+  p.weights[0] = 0.7;
+  EXPECT_NEAR(r->value(p), net(w, vec({0, 0.7})), 1e-14);
+  p.set_index(1);
+  p.indices[0] = 0;
+  EXPECT_NEAR(r->value(p), net(w, vec({1, 0})), 1e-14);
 }
 
 // Numerical gradient of sum_i 1/2 (net(x_i) - t_i)^2.
