@@ -90,7 +90,7 @@ void BM_ProjectVariants(benchmark::State& state) {
   auto tree = build(std::string("projector:\n  ") + kProjectors[which]);
   auto* projector = tree->get<Projector>("projector");
   const std::vector<Vector> xs = inputs(2);
-  std::vector<Vector> actions(3, Vector(1));
+  std::vector<Vector> actions(3, Vector::Zero(1));
   actions[0][0] = 0.1;
   actions[1][0] = 0.5;
   actions[2][0] = 0.9;

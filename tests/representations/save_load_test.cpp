@@ -153,7 +153,9 @@ TEST(LlrRepresentation, SamplesAreSavedAndLoadedByTheProjectorThroughWalk) {
     Projection q;
     pb->project(vec({1.05}), &q);
     pa->project(vec({1.05}), &p);
-    if (type == "ann") EXPECT_EQ(p, q);
+    if (type == "ann") {
+      EXPECT_EQ(p, q);
+    }
     EXPECT_GT(rb->value(q), 5);
     EXPECT_LT(rb->value(q), 16);
     // Reset (walked from the experiment node) empties the store.
