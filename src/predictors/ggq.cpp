@@ -22,7 +22,7 @@ class GgqPredictor : public LoggedPredictor {
   static void request(const std::string& role, ConfigurationRequest* config) {
     LoggedPredictor::request(role, config);
     config->push_back(CRP::Double("alpha", "Learning rate", 0.2).range(0, 1).online());
-    config->push_back(CRP::Double("eta", "Relative secondary learning rate (actual is alpha*eta)", 0.5).min(0).online());
+    config->push_back(CRP::Double("eta", "Relative secondary learning rate (actual is alpha*eta)", 0.1).min(0).online());
     config->push_back(CRP::Double("gamma", "Discount rate", 0.97).range(0, 1));
     config->push_back(CRP::Obj("projector", "projector.pair", "Projects observation-action pairs onto representation space"));
     config->push_back(CRP::Obj("representation", "representation.value/action", "(Q, w) representation"));
@@ -95,7 +95,7 @@ class GgqPredictor : public LoggedPredictor {
     }
   }
 
-  double alpha_ = 0.2, eta_ = 0.5, gamma_ = 0.97;
+  double alpha_ = 0.2, eta_ = 0.1, gamma_ = 0.97;
   Projector* projector_ = nullptr;
   Representation* representation_ = nullptr;
   ValuePolicy* policy_ = nullptr;
