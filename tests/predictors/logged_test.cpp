@@ -64,6 +64,8 @@ struct Case {
   std::vector<std::string> representations;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 std::vector<Case> cases() {
   return {
       {"td", rep("v") + R"(
