@@ -24,13 +24,16 @@ actions: {type: discretizer/uniform, min: [-3], max: [3], steps: [3]}
 )";
 
 std::string rep(const std::string& name, int outputs = 1) {
-  return name + ": {type: representation/parameterized/linear, init_min: [0], init_max: [1], memory: 8388608, outputs: " +
+  return name +
+         ": {type: representation/parameterized/linear, init_min: [0], init_max: [1], memory: "
+         "8388608, outputs: " +
          std::to_string(outputs) + "}\n";
 }
 
 // The actor: outputs limited to the pendulum's voltage range, as in the sample configurations.
 const char* kActor =
-    "u: {type: representation/parameterized/linear, init_min: [0], init_max: [0], memory: 8388608, outputs: 1, "
+    "u: {type: representation/parameterized/linear, init_min: [0], init_max: [0], memory: 8388608, "
+    "outputs: 1, "
     "output_min: [-3], output_max: [3], limit: 1}\n";
 
 struct Case {
@@ -40,43 +43,70 @@ struct Case {
 
 std::vector<Case> cases() {
   const std::string trace = "{type: trace/enumerated/replacing}";
-  const std::string eps = "{type: mapping/policy/value/q, discretizer: actions, projector: pair, representation: q, "
-                          "sampler: {type: sampler/epsilon_greedy, epsilon: [0.05]}}";
-  const std::string greedy = "{type: mapping/policy/value/q, discretizer: actions, projector: pair, representation: q, "
-                             "sampler: {type: sampler/greedy}}";
+  const std::string eps =
+      "{type: mapping/policy/value/q, discretizer: actions, projector: pair, representation: q, "
+      "sampler: {type: sampler/epsilon_greedy, epsilon: [0.05]}}";
+  const std::string greedy =
+      "{type: mapping/policy/value/q, discretizer: actions, projector: pair, representation: q, "
+      "sampler: {type: sampler/greedy}}";
   return {
-      {"sarsa", rep("q") + "predictor: {type: predictor/sarsa, projector: pair, representation: q, trace: " + trace + "}\n"},
-      {"td", rep("v") + "predictor: {type: predictor/td, projector: state, representation: v, trace: " + trace + "}\n"},
+      {"sarsa",
+       rep("q") + "predictor: {type: predictor/sarsa, projector: pair, representation: q, trace: " +
+           trace + "}\n"},
+      {"td", rep("v") +
+                 "predictor: {type: predictor/td, projector: state, representation: v, trace: " +
+                 trace + "}\n"},
       {"expected_sarsa", rep("q") + "policy: " + eps +
-                             "\npredictor: {type: predictor/expected_sarsa, projector: pair, representation: q, policy: policy, "
-                             "trace: " + trace + "}\n"},
+                             "\npredictor: {type: predictor/expected_sarsa, projector: pair, "
+                             "representation: q, policy: policy, "
+                             "trace: " +
+                             trace + "}\n"},
       {"qv", rep("q") + rep("v") +
-                 "predictor: {type: predictor/qv, q_projector: pair, q_representation: q, v_projector: state, "
-                 "v_representation: v, trace: " + trace + "}\n"},
-      {"advantage", rep("q") + "predictor: {type: predictor/advantage, kappa: 0.5, discretizer: actions, projector: pair, "
-                               "representation: q, trace: " + trace + "}\n"},
+                 "predictor: {type: predictor/qv, q_projector: pair, q_representation: q, "
+                 "v_projector: state, "
+                 "v_representation: v, trace: " +
+                 trace + "}\n"},
+      {"advantage", rep("q") +
+                        "predictor: {type: predictor/advantage, kappa: 0.5, discretizer: actions, "
+                        "projector: pair, "
+                        "representation: q, trace: " +
+                        trace + "}\n"},
       {"ggq", rep("q", 2) + "policy: " + greedy +
-                  "\npredictor: {type: predictor/ggq, projector: pair, representation: q, policy: policy}\n"},
+                  "\npredictor: {type: predictor/ggq, projector: pair, representation: q, policy: "
+                  "policy}\n"},
       {"ac_action", rep("v") + kActor +
-                        "predictor: {type: predictor/ac/action, critic_projector: state, critic_representation: v, "
-                        "critic_trace: " + trace + ", actor_projector: state, actor_representation: u}\n"},
-      {"ac_probability", rep("v") + rep("q") +
-                             "predictor: {type: predictor/ac/probability, critic_projector: state, critic_representation: v, "
-                             "critic_trace: " + trace + ", actor_projector: pair, actor_representation: q, discretizer: actions}\n"},
-      {"ac_q", rep("q") + kActor +
-                   "predictor: {type: predictor/ac/q, critic_projector: pair, critic_representation: q, "
-                   "critic_trace: " + trace + ", actor_projector: state, actor_representation: u}\n"},
+                        "predictor: {type: predictor/ac/action, critic_projector: state, "
+                        "critic_representation: v, "
+                        "critic_trace: " +
+                        trace + ", actor_projector: state, actor_representation: u}\n"},
+      {"ac_probability",
+       rep("v") + rep("q") +
+           "predictor: {type: predictor/ac/probability, critic_projector: state, "
+           "critic_representation: v, "
+           "critic_trace: " +
+           trace + ", actor_projector: pair, actor_representation: q, discretizer: actions}\n"},
+      {"ac_q",
+       rep("q") + kActor +
+           "predictor: {type: predictor/ac/q, critic_projector: pair, critic_representation: q, "
+           "critic_trace: " +
+           trace + ", actor_projector: state, actor_representation: u}\n"},
       {"ac_qv", rep("q") + rep("v") + kActor +
-                    "predictor: {type: predictor/ac/qv, critic_q_projector: pair, critic_q_representation: q, "
-                    "critic_v_projector: state, critic_v_representation: v, critic_v_trace: " + trace +
-                    ", actor_projector: state, actor_representation: u}\n"},
+                    "predictor: {type: predictor/ac/qv, critic_q_projector: pair, "
+                    "critic_q_representation: q, "
+                    "critic_v_projector: state, critic_v_representation: v, critic_v_trace: " +
+                    trace + ", actor_projector: state, actor_representation: u}\n"},
       {"dpg", rep("v") + rep("g") + kActor +
-                  "predictor: {type: predictor/dpg, projector: state, critic_representation: v, critic_trace: " + trace +
-                  ", advantage_representation: g, actor_representation: u}\n"},
-      {"multi", rep("v") + rep("q") +
-                    "predictor: {type: predictor/multi, predictor1: {type: predictor/td, projector: state, representation: v, "
-                    "trace: " + trace + "}, predictor2: {type: predictor/sarsa, projector: pair, representation: q, trace: " +
-                    trace + "}}\n"},
+                  "predictor: {type: predictor/dpg, projector: state, critic_representation: v, "
+                  "critic_trace: " +
+                  trace + ", advantage_representation: g, actor_representation: u}\n"},
+      {"multi",
+       rep("v") + rep("q") +
+           "predictor: {type: predictor/multi, predictor1: {type: predictor/td, projector: state, "
+           "representation: v, "
+           "trace: " +
+           trace +
+           "}, predictor2: {type: predictor/sarsa, projector: pair, representation: q, trace: " +
+           trace + "}}\n"},
   };
 }
 
@@ -88,7 +118,9 @@ std::vector<Transition> transitions(size_t n) {
     o << rng.uniform(0, 6.283), rng.uniform(-20, 20);
     return o;
   };
-  auto action = [&] { return Vector::Constant(1, -3.0 + 3.0 * static_cast<double>(rng.integer(3))); };
+  auto action = [&] {
+    return Vector::Constant(1, -3.0 + 3.0 * static_cast<double>(rng.integer(3)));
+  };
   for (Transition& t : ts) {
     t.prev_obs = obs();
     t.prev_action = action();

@@ -19,10 +19,14 @@ namespace {
 class ActionPolicy : public Policy {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Vec("sigma", "Standard deviation of exploration distribution", Vector()));
-    config->push_back(CRP::Vec("output_min", "vector.action_min", "Lower limit on outputs", Vector()).system());
-    config->push_back(CRP::Vec("output_max", "vector.action_max", "Upper limit on outputs", Vector()).system());
-    config->push_back(CRP::Obj("projector", "projector.observation", "Projects observations onto representation space"));
+    config->push_back(
+        CRP::Vec("sigma", "Standard deviation of exploration distribution", Vector()));
+    config->push_back(
+        CRP::Vec("output_min", "vector.action_min", "Lower limit on outputs", Vector()).system());
+    config->push_back(
+        CRP::Vec("output_max", "vector.action_max", "Upper limit on outputs", Vector()).system());
+    config->push_back(CRP::Obj("projector", "projector.observation",
+                               "Projects observations onto representation space"));
     config->push_back(CRP::Obj("representation", "representation.action", "Action representation"));
   }
 
@@ -36,14 +40,18 @@ class ActionPolicy : public Policy {
       throw ConfigError("'output_min' and 'output_max' have different sizes", path());
     if ((max_.array() < min_.array()).any())
       throw ConfigError("'output_max' " + text::format_vector(max_) + " is below 'output_min' " +
-                            text::format_vector(min_), path());
+                            text::format_vector(min_),
+                        path());
     if (min_.size() > 0 && static_cast<size_t>(min_.size()) != representation_->outputs()) {
       throw ConfigError("the representation has " + std::to_string(representation_->outputs()) +
-                            " outputs but 'output_min' has " + std::to_string(min_.size()) + " elements",
+                            " outputs but 'output_min' has " + std::to_string(min_.size()) +
+                            " elements",
                         path());
     }
     if (sigma_.size() > 1 && static_cast<size_t>(sigma_.size()) != representation_->outputs())
-      throw ConfigError("'sigma' should have 1 or " + std::to_string(representation_->outputs()) + " elements", path());
+      throw ConfigError(
+          "'sigma' should have 1 or " + std::to_string(representation_->outputs()) + " elements",
+          path());
     if ((sigma_.array() < 0).any()) throw ConfigError("'sigma' must not be negative", path());
   }
 
@@ -69,15 +77,17 @@ class ActionPolicy : public Policy {
   Projection p_;
 };
 
-GRL_REGISTER_TYPE(ActionPolicy, "mapping/policy/action", "Policy based on a direct action representation",
-                  "policy/action");
+GRL_REGISTER_TYPE(ActionPolicy, "mapping/policy/action",
+                  "Policy based on a direct action representation", "policy/action");
 
 class ActionProbabilityPolicy : public Policy {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Obj("discretizer", "discretizer.action", "Action discretizer"));
-    config->push_back(CRP::Obj("projector", "projector.pair", "Projects observation-action pairs onto representation space"));
-    config->push_back(CRP::Obj("representation", "representation.value/action", "Action-probability representation"));
+    config->push_back(CRP::Obj("projector", "projector.pair",
+                               "Projects observation-action pairs onto representation space"));
+    config->push_back(CRP::Obj("representation", "representation.value/action",
+                               "Action-probability representation"));
   }
 
   void configure(Configuration& config) override {
@@ -91,7 +101,8 @@ class ActionProbabilityPolicy : public Policy {
     projector_->project(in.v, actions, &projections_);
     const Eigen::Index n = static_cast<Eigen::Index>(actions.size());
     if (p_.size() != n) p_.resize(n);
-    for (Eigen::Index k = 0; k < n; ++k) p_[k] = representation_->value(projections_[static_cast<size_t>(k)]);
+    for (Eigen::Index k = 0; k < n; ++k)
+      p_[k] = representation_->value(projections_[static_cast<size_t>(k)]);
     p_ = (p_.array() - p_.maxCoeff()).exp();
     double r = rng().uniform() * p_.sum();
     Eigen::Index k = 0;

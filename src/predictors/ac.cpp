@@ -2,9 +2,10 @@
 // every transition; an actor moves towards executed actions that turned out well.
 //
 //   predictor/ac/action       V critic; continuous actor u(s) (policy mapping/policy/action)
-//   predictor/ac/probability  V critic; action preferences p(s, a) (mapping/policy/action_probability)
-//   predictor/ac/q            Q critic (SARSA, optionally advantage-scaled); continuous actor
-//   predictor/ac/qv           V critic plus advantages A(s, a) = Q - V; continuous actor
+//   predictor/ac/probability  V critic; action preferences p(s, a)
+//   (mapping/policy/action_probability) predictor/ac/q            Q critic (SARSA, optionally
+//   advantage-scaled); continuous actor predictor/ac/qv           V critic plus advantages A(s, a)
+//   = Q - V; continuous actor
 //
 // Continuous actors (update_method):
 //   proportional: du = critique (a - u)          cacla: du = a - u, only when critique > 0
@@ -28,10 +29,13 @@ namespace {
 class ContinuousActor {
  public:
   static void request(ConfigurationRequest* config) {
-    config->push_back(CRP::Str("update_method", "Actor update method", "proportional").options({"proportional", "cacla"}));
+    config->push_back(CRP::Str("update_method", "Actor update method", "proportional")
+                          .options({"proportional", "cacla"}));
     config->push_back(CRP::Vec("step_limit", "Actor exploration step limit", Vector()));
-    config->push_back(CRP::Obj("actor_projector", "projector.observation", "Projects observations onto actor representation space"));
-    config->push_back(CRP::Obj("actor_representation", "representation.action", "Action representation"));
+    config->push_back(CRP::Obj("actor_projector", "projector.observation",
+                               "Projects observations onto actor representation space"));
+    config->push_back(
+        CRP::Obj("actor_representation", "representation.action", "Action representation"));
     config->push_back(CRP::Obj("actor_trace", "trace", "Trace of actor projections").optional());
   }
 
@@ -92,8 +96,10 @@ class ContinuousActor {
 class StateCritic {
  public:
   static void request(ConfigurationRequest* config) {
-    config->push_back(CRP::Obj("critic_projector", "projector.observation", "Projects observations onto critic representation space"));
-    config->push_back(CRP::Obj("critic_representation", "representation.value/state", "Value function representation"));
+    config->push_back(CRP::Obj("critic_projector", "projector.observation",
+                               "Projects observations onto critic representation space"));
+    config->push_back(CRP::Obj("critic_representation", "representation.value/state",
+                               "Value function representation"));
     config->push_back(CRP::Obj("critic_trace", "trace", "Trace of critic projections").optional());
   }
 
@@ -180,7 +186,8 @@ class ActionAcPredictor : public LoggedPredictor {
 };
 
 GRL_REGISTER_TYPE(ActionAcPredictor, "predictor/ac/action",
-                  "Actor-critic predictor for direct action policies", "predictor/ac/deterministic");
+                  "Actor-critic predictor for direct action policies",
+                  "predictor/ac/deterministic");
 
 // Preferences p(s, a) over discrete actions; the executed action is first mapped to the nearest
 // discrete action, so the preference that changes is the one the policy reads.
@@ -192,8 +199,11 @@ class ProbabilityAcPredictor : public LoggedPredictor {
     config->push_back(CRP::Double("beta", "Actor learning rate", 0.1).min(0).online());
     request_rates(config);
     StateCritic::request(config);
-    config->push_back(CRP::Obj("actor_projector", "projector.pair", "Projects observation-action pairs onto actor representation space"));
-    config->push_back(CRP::Obj("actor_representation", "representation.value/action", "Action-probability representation"));
+    config->push_back(
+        CRP::Obj("actor_projector", "projector.pair",
+                 "Projects observation-action pairs onto actor representation space"));
+    config->push_back(CRP::Obj("actor_representation", "representation.value/action",
+                               "Action-probability representation"));
     config->push_back(CRP::Obj("actor_trace", "trace", "Trace of actor projections").optional());
     config->push_back(CRP::Obj("discretizer", "discretizer.action", "Action discretizer"));
   }
@@ -226,7 +236,8 @@ class ProbabilityAcPredictor : public LoggedPredictor {
     const Vector& a = actions[discretizer_->discretize(t.prev_action)];
     concatenate(t.prev_obs, a, &in_);
     actor_projector_->project(in_, &p_);
-    td::trace_step(*actor_representation_, actor_trace_, p_, beta_ * delta, td::power(gamma_ * lambda_, t.tau));
+    td::trace_step(*actor_representation_, actor_trace_, p_, beta_ * delta,
+                   td::power(gamma_ * lambda_, t.tau));
     return delta;
   }
 
@@ -247,7 +258,8 @@ class ProbabilityAcPredictor : public LoggedPredictor {
 };
 
 GRL_REGISTER_TYPE(ProbabilityAcPredictor, "predictor/ac/probability",
-                  "Actor-critic predictor for action-probability policies", "predictor/ac/stochastic");
+                  "Actor-critic predictor for action-probability policies",
+                  "predictor/ac/stochastic");
 
 // Q critic. With u = u(s) the actor's action and V(s') the value of the next state (the `target`
 // mapping if given, else Q(s', a') as in SARSA; 0 at an absorbing state):
@@ -264,8 +276,11 @@ class QAcPredictor : public LoggedPredictor {
     config->push_back(CRP::Double("kappa", "Advantage scaling factor", 1.0).range(0.001, 1));
     ContinuousActor::request(config);
     config->push_back(CRP::Obj("target", "mapping", "Target value at next state").optional());
-    config->push_back(CRP::Obj("critic_projector", "projector.pair", "Projects observation-action pairs onto critic representation space"));
-    config->push_back(CRP::Obj("critic_representation", "representation.value/action", "Value function representation"));
+    config->push_back(
+        CRP::Obj("critic_projector", "projector.pair",
+                 "Projects observation-action pairs onto critic representation space"));
+    config->push_back(CRP::Obj("critic_representation", "representation.value/action",
+                               "Value function representation"));
     config->push_back(CRP::Obj("critic_trace", "trace", "Trace of critic projections").optional());
   }
 
@@ -352,11 +367,17 @@ class QvAcPredictor : public LoggedPredictor {
     config->push_back(CRP::Double("beta_a", "Actor learning rate", 0.01).range(0, 1).online());
     request_rates(config);
     ContinuousActor::request(config);
-    config->push_back(CRP::Obj("critic_q_projector", "projector.pair", "Projects observation-action pairs onto critic Q representation space"));
-    config->push_back(CRP::Obj("critic_q_representation", "representation.value/action", "Q Value function representation"));
-    config->push_back(CRP::Obj("critic_v_projector", "projector.observation", "Projects observations onto critic V representation space"));
-    config->push_back(CRP::Obj("critic_v_representation", "representation.value/state", "V Value function representation"));
-    config->push_back(CRP::Obj("critic_v_trace", "trace", "Trace of critic V projections").optional());
+    config->push_back(
+        CRP::Obj("critic_q_projector", "projector.pair",
+                 "Projects observation-action pairs onto critic Q representation space"));
+    config->push_back(CRP::Obj("critic_q_representation", "representation.value/action",
+                               "Q Value function representation"));
+    config->push_back(CRP::Obj("critic_v_projector", "projector.observation",
+                               "Projects observations onto critic V representation space"));
+    config->push_back(CRP::Obj("critic_v_representation", "representation.value/state",
+                               "V Value function representation"));
+    config->push_back(
+        CRP::Obj("critic_v_trace", "trace", "Trace of critic V projections").optional());
   }
 
   void configure(Configuration& config) override {

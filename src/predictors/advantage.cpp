@@ -25,8 +25,10 @@ class AdvantagePredictor : public LoggedPredictor {
     config->push_back(CRP::Double("lambda", "Trace decay rate", 0.65).range(0, 1));
     config->push_back(CRP::Double("kappa", "Advantage scaling factor", 1.0).range(0.001, 1));
     config->push_back(CRP::Obj("discretizer", "discretizer.action", "Action discretizer"));
-    config->push_back(CRP::Obj("projector", "projector.pair", "Projects observation-action pairs onto representation space"));
-    config->push_back(CRP::Obj("representation", "representation.value/action", "A-value representation"));
+    config->push_back(CRP::Obj("projector", "projector.pair",
+                               "Projects observation-action pairs onto representation space"));
+    config->push_back(
+        CRP::Obj("representation", "representation.value/action", "A-value representation"));
     config->push_back(CRP::Obj("trace", "trace", "Trace of projections").optional());
   }
 
@@ -57,7 +59,8 @@ class AdvantagePredictor : public LoggedPredictor {
     if (!t.terminal) backup += td::power(gamma_, t.tau) * max_value(t.obs);
     const double target = v + (backup - v) / kappa_;
     const double delta = target - representation_->value(p_);
-    td::trace_step(*representation_, trace_, p_, alpha_ * delta, td::power(gamma_ * lambda_, t.tau));
+    td::trace_step(*representation_, trace_, p_, alpha_ * delta,
+                   td::power(gamma_ * lambda_, t.tau));
   }
 
   void finalize() override {
@@ -69,7 +72,8 @@ class AdvantagePredictor : public LoggedPredictor {
     const std::vector<Vector>& actions = discretizer_->options(obs);
     projector_->project(obs, actions, &variants_);
     double best = -kInf;
-    for (size_t k = 0; k < actions.size(); ++k) best = std::max(best, representation_->value(variants_[k]));
+    for (size_t k = 0; k < actions.size(); ++k)
+      best = std::max(best, representation_->value(variants_[k]));
     return best;
   }
 

@@ -24,17 +24,22 @@ class DpgPredictor : public LoggedPredictor {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     LoggedPredictor::request(role, config);
-    config->push_back(CRP::Double("alpha", "Advantage model learning rate", 0.01).range(0, 1).online());
+    config->push_back(
+        CRP::Double("alpha", "Advantage model learning rate", 0.01).range(0, 1).online());
     config->push_back(CRP::Double("beta_v", "Critic learning rate", 0.1).range(0, 1).online());
     config->push_back(CRP::Double("beta_a", "Actor learning rate", 0.01).range(0, 1).online());
     config->push_back(CRP::Double("gamma", "Discount rate", 0.97).range(0, 1));
     config->push_back(CRP::Double("lambda", "Trace decay rate", 0.65).range(0, 1));
-    config->push_back(CRP::Obj("projector", "projector.observation", "Projects observations onto representation spaces"));
-    config->push_back(CRP::Obj("critic_representation", "representation.value/state", "State value function representation"));
+    config->push_back(CRP::Obj("projector", "projector.observation",
+                               "Projects observations onto representation spaces"));
+    config->push_back(CRP::Obj("critic_representation", "representation.value/state",
+                               "State value function representation"));
     config->push_back(CRP::Obj("critic_trace", "trace", "Trace of critic projections").optional());
-    config->push_back(CRP::Obj("advantage_representation", "representation",
-                               "Local advantage model representation (one output per action dimension)"));
-    config->push_back(CRP::Obj("actor_representation", "representation.action", "Action representation"));
+    config->push_back(
+        CRP::Obj("advantage_representation", "representation",
+                 "Local advantage model representation (one output per action dimension)"));
+    config->push_back(
+        CRP::Obj("actor_representation", "representation.action", "Action representation"));
   }
 
   void configure(Configuration& config) override {
@@ -50,10 +55,11 @@ class DpgPredictor : public LoggedPredictor {
     actor_ = &config.require<Representation>("actor_representation");
     td::require_trace(trace_, lambda_, "critic_trace", path());
     if (advantage_->outputs() != actor_->outputs()) {
-      throw ConfigError("the advantage representation has " + std::to_string(advantage_->outputs()) +
-                            " outputs and the actor representation " + std::to_string(actor_->outputs()) +
-                            "; both need one per action dimension",
-                        path());
+      throw ConfigError(
+          "the advantage representation has " + std::to_string(advantage_->outputs()) +
+              " outputs and the actor representation " + std::to_string(actor_->outputs()) +
+              "; both need one per action dimension",
+          path());
     }
     LoggedPredictor::configure(config);
   }

@@ -1,7 +1,8 @@
 // predictor/expected_sarsa (algorithm facts B.3, B.4): like SARSA, but the target averages the
 // next state's action values over the target policy instead of using the sampled next action.
 //
-//   delta = r + gamma^tau sum_a pi(a|s') Q(s', a) - Q(s, a)      (r - Q(s, a) at an absorbing state)
+//   delta = r + gamma^tau sum_a pi(a|s') Q(s', a) - Q(s, a)      (r - Q(s, a) at an absorbing
+//   state)
 // with pi the distribution of the policy's sampler (epsilon-greedy: eps/|A| + (1-eps)/#maxima on
 // the maxima). Traces as in SARSA.
 #include "grl/policies/policy.h"
@@ -19,8 +20,10 @@ class ExpectedSarsaPredictor : public LoggedPredictor {
     config->push_back(CRP::Double("alpha", "Learning rate", 0.2).range(0, 1).online());
     config->push_back(CRP::Double("gamma", "Discount rate", 0.97).range(0, 1));
     config->push_back(CRP::Double("lambda", "Trace decay rate", 0.65).range(0, 1));
-    config->push_back(CRP::Obj("projector", "projector.pair", "Projects observation-action pairs onto representation space"));
-    config->push_back(CRP::Obj("representation", "representation.value/action", "Q-value representation"));
+    config->push_back(CRP::Obj("projector", "projector.pair",
+                               "Projects observation-action pairs onto representation space"));
+    config->push_back(
+        CRP::Obj("representation", "representation.value/action", "Q-value representation"));
     config->push_back(CRP::Obj("policy", "mapping/policy/value", "Value based target policy"));
     config->push_back(CRP::Obj("trace", "trace", "Trace of projections").optional());
   }
@@ -54,7 +57,8 @@ class ExpectedSarsaPredictor : public LoggedPredictor {
       target += td::power(gamma_, t.tau) * values_.dot(distribution_);
     }
     const double delta = target - representation_->value(p_);
-    td::trace_step(*representation_, trace_, p_, alpha_ * delta, td::power(gamma_ * lambda_, t.tau));
+    td::trace_step(*representation_, trace_, p_, alpha_ * delta,
+                   td::power(gamma_ * lambda_, t.tau));
   }
 
   void finalize() override {

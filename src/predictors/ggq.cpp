@@ -3,9 +3,9 @@
 // representation has two outputs at every (s, a): output 0 is the action value Q = theta'phi,
 // output 1 the secondary weights' estimate w'phi of the expected TD error.
 //
-//   delta  = r + gamma^tau sum_b pi(b|s') Q(s', b) - Q(s, a)     (r - Q(s, a) at an absorbing state)
-//   theta += alpha [delta phi(s,a) - gamma^tau (w'phi(s,a)) sum_b pi(b|s') phi(s', b)]
-//   w     += alpha eta [delta - w'phi(s,a)] phi(s,a)
+//   delta  = r + gamma^tau sum_b pi(b|s') Q(s', b) - Q(s, a)     (r - Q(s, a) at an absorbing
+//   state) theta += alpha [delta phi(s,a) - gamma^tau (w'phi(s,a)) sum_b pi(b|s') phi(s', b)] w +=
+//   alpha eta [delta - w'phi(s,a)] phi(s,a)
 // with pi the target policy's distribution (greedy: uniform over the maxima). Updates go through
 // the representation, which normalises them per projection (facts B.2) like every other
 // predictor, so alpha is the fraction of the TD error corrected in one step.
@@ -22,10 +22,15 @@ class GgqPredictor : public LoggedPredictor {
   static void request(const std::string& role, ConfigurationRequest* config) {
     LoggedPredictor::request(role, config);
     config->push_back(CRP::Double("alpha", "Learning rate", 0.2).range(0, 1).online());
-    config->push_back(CRP::Double("eta", "Relative secondary learning rate (actual is alpha*eta)", 0.1).min(0).online());
+    config->push_back(
+        CRP::Double("eta", "Relative secondary learning rate (actual is alpha*eta)", 0.1)
+            .min(0)
+            .online());
     config->push_back(CRP::Double("gamma", "Discount rate", 0.97).range(0, 1));
-    config->push_back(CRP::Obj("projector", "projector.pair", "Projects observation-action pairs onto representation space"));
-    config->push_back(CRP::Obj("representation", "representation.value/action", "(Q, w) representation"));
+    config->push_back(CRP::Obj("projector", "projector.pair",
+                               "Projects observation-action pairs onto representation space"));
+    config->push_back(
+        CRP::Obj("representation", "representation.value/action", "(Q, w) representation"));
     config->push_back(CRP::Obj("policy", "mapping/policy/value", "Greedy target policy"));
   }
 
@@ -37,9 +42,10 @@ class GgqPredictor : public LoggedPredictor {
     representation_ = &config.require<Representation>("representation");
     policy_ = &config.require<ValuePolicy>("policy");
     if (representation_->outputs() < 2) {
-      throw ConfigError("the representation has " + std::to_string(representation_->outputs()) +
-                            " output; Greedy-GQ needs 2 (Q and the secondary weights w): set outputs: 2",
-                        path());
+      throw ConfigError(
+          "the representation has " + std::to_string(representation_->outputs()) +
+              " output; Greedy-GQ needs 2 (Q and the secondary weights w): set outputs: 2",
+          path());
     }
     check_rate();
     LoggedPredictor::configure(config);

@@ -18,7 +18,8 @@ class MultiPredictor : public LoggedPredictor {
     predictor1_ = &config.require<Predictor>("predictor1");
     predictor2_ = &config.require<Predictor>("predictor2");
     if (predictor1_ == predictor2_)
-      throw ConfigError("predictor1 and predictor2 are the same object; it would learn twice", path());
+      throw ConfigError("predictor1 and predictor2 are the same object; it would learn twice",
+                        path());
     LoggedPredictor::configure(config);
   }
 

@@ -17,14 +17,19 @@ class QvPredictor : public LoggedPredictor {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     LoggedPredictor::request(role, config);
-    config->push_back(CRP::Double("alpha", "State-action value learning rate", 0.2).range(0, 1).online());
+    config->push_back(
+        CRP::Double("alpha", "State-action value learning rate", 0.2).range(0, 1).online());
     config->push_back(CRP::Double("beta", "State value learning rate", 0.1).range(0, 1).online());
     config->push_back(CRP::Double("gamma", "Discount rate", 0.97).range(0, 1));
     config->push_back(CRP::Double("lambda", "Trace decay rate", 0.65).range(0, 1));
-    config->push_back(CRP::Obj("q_projector", "projector.pair", "Projects observation-action pairs onto representation space"));
-    config->push_back(CRP::Obj("q_representation", "representation.value/action", "State-action value representation (Q)"));
-    config->push_back(CRP::Obj("v_projector", "projector.observation", "Projects observations onto representation space"));
-    config->push_back(CRP::Obj("v_representation", "representation.value/state", "State value representation (V)"));
+    config->push_back(CRP::Obj("q_projector", "projector.pair",
+                               "Projects observation-action pairs onto representation space"));
+    config->push_back(CRP::Obj("q_representation", "representation.value/action",
+                               "State-action value representation (Q)"));
+    config->push_back(CRP::Obj("v_projector", "projector.observation",
+                               "Projects observations onto representation space"));
+    config->push_back(CRP::Obj("v_representation", "representation.value/state",
+                               "State value representation (V)"));
     config->push_back(CRP::Obj("trace", "trace", "Trace of projections").optional());
   }
 
@@ -60,7 +65,8 @@ class QvPredictor : public LoggedPredictor {
     }
     const double delta_v = target - v_representation_->value(vp_);
     const double delta_q = target - q_representation_->value(qp_);
-    td::trace_step(*v_representation_, trace_, vp_, beta_ * delta_v, td::power(gamma_ * lambda_, t.tau));
+    td::trace_step(*v_representation_, trace_, vp_, beta_ * delta_v,
+                   td::power(gamma_ * lambda_, t.tau));
     q_representation_->update(qp_, alpha_ * delta_q);
   }
 

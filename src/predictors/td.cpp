@@ -18,8 +18,10 @@ class TdPredictor : public LoggedPredictor {
     config->push_back(CRP::Double("alpha", "Learning rate", 0.2).range(0, 1).online());
     config->push_back(CRP::Double("gamma", "Discount rate", 0.97).range(0, 1));
     config->push_back(CRP::Double("lambda", "Trace decay rate", 0.65).range(0, 1));
-    config->push_back(CRP::Obj("projector", "projector.observation", "Projects observations onto representation space"));
-    config->push_back(CRP::Obj("representation", "representation.value/state", "State value representation"));
+    config->push_back(CRP::Obj("projector", "projector.observation",
+                               "Projects observations onto representation space"));
+    config->push_back(
+        CRP::Obj("representation", "representation.value/state", "State value representation"));
     config->push_back(CRP::Obj("trace", "trace", "Trace of projections").optional());
   }
 
@@ -50,7 +52,8 @@ class TdPredictor : public LoggedPredictor {
       target += td::power(gamma_, t.tau) * representation_->value(next_);
     }
     const double delta = target - representation_->value(p_);
-    td::trace_step(*representation_, trace_, p_, alpha_ * delta, td::power(gamma_ * lambda_, t.tau));
+    td::trace_step(*representation_, trace_, p_, alpha_ * delta,
+                   td::power(gamma_ * lambda_, t.tau));
     return delta;
   }
 
@@ -66,7 +69,8 @@ class TdPredictor : public LoggedPredictor {
   Projection p_, next_;
 };
 
-GRL_REGISTER_TYPE(TdPredictor, "predictor/td", "TD value function predictor", "predictor/critic/td");
+GRL_REGISTER_TYPE(TdPredictor, "predictor/td", "TD value function predictor",
+                  "predictor/critic/td");
 
 }  // namespace
 }  // namespace grl

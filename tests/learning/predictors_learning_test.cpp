@@ -20,7 +20,8 @@ namespace {
 
 using Overrides = std::vector<std::pair<std::string, std::string>>;
 
-std::unique_ptr<ConfigTree> load(const std::string& cfg, uint64_t seed, const Overrides& overrides = {}) {
+std::unique_ptr<ConfigTree> load(const std::string& cfg, uint64_t seed,
+                                 const Overrides& overrides = {}) {
   ConfigTree::Options options;
   options.seed = seed;
   options.seed_given = true;
@@ -36,7 +37,8 @@ std::unique_ptr<ConfigTree> load(const std::string& cfg, uint64_t seed, const Ov
 std::vector<double> learn(const std::string& cfg, int64_t learning_episodes, uint64_t seed,
                           Overrides overrides = {}) {
   // test_interval 10: 10 learning episodes, then a test episode
-  overrides.emplace_back("experiment/trials", std::to_string(learning_episodes + learning_episodes / 10));
+  overrides.emplace_back("experiment/trials",
+                         std::to_string(learning_episodes + learning_episodes / 10));
   auto tree = load(cfg, seed, overrides);
   const Vector curve = tree->get<Experiment>("experiment")->run();
   return std::vector<double>(curve.data(), curve.data() + curve.size());
@@ -49,7 +51,8 @@ double best(const std::vector<double>& v) { return *std::max_element(v.begin(), 
 class SwingUp : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SwingUp, TestReturnBetterThanMinus1100Within400LearningEpisodes) {
-  const std::vector<double> curve = learn(std::string("cfg/pendulum/") + GetParam() + ".yaml", 400, 1);
+  const std::vector<double> curve =
+      learn(std::string("cfg/pendulum/") + GetParam() + ".yaml", 400, 1);
   ASSERT_EQ(curve.size(), 40u);
   EXPECT_LT(curve.front(), -2000) << "the first test should still fail to swing up";
   EXPECT_GT(best(curve), -1100);
@@ -63,15 +66,18 @@ class ActorCriticSwingUp : public ::testing::TestWithParam<std::pair<const char*
 
 TEST_P(ActorCriticSwingUp, ImprovesClearly) {
   const auto [name, episodes] = GetParam();
-  const std::vector<double> curve = learn(std::string("cfg/pendulum/") + name + ".yaml", episodes, 1);
+  const std::vector<double> curve =
+      learn(std::string("cfg/pendulum/") + name + ".yaml", episodes, 1);
   EXPECT_LT(curve.front(), -2000);
   EXPECT_GT(best(curve), -1000);
   EXPECT_GT(best(curve) - curve.front(), 2000);
 }
 
 INSTANTIATE_TEST_SUITE_P(Predictors, ActorCriticSwingUp,
-                         ::testing::Values(std::make_pair("ac_tc", 200), std::make_pair("ac_probability_tc", 200),
-                                           std::make_pair("ac_q_tc", 300), std::make_pair("ac_qv_tc", 400),
+                         ::testing::Values(std::make_pair("ac_tc", 200),
+                                           std::make_pair("ac_probability_tc", 200),
+                                           std::make_pair("ac_q_tc", 300),
+                                           std::make_pair("ac_qv_tc", 400),
                                            std::make_pair("dpg_tc", 300)),
                          [](const auto& info) { return std::string(info.param.first); });
 
@@ -93,7 +99,8 @@ TEST(TdPolicyEvaluation, LearnedValuesAgreeWithMonteCarloReturnsWithin5Percent) 
   Overrides overrides;
   if (Registry::instance().find("projector/rbf") == nullptr) {
     overrides.emplace_back("experiment/agent/predictor/projector",
-                           "{type: projector/tile_coding, tilings: 16, memory: 8388608, resolution: [0.31415, 3.1415], "
+                           "{type: projector/tile_coding, tilings: 16, memory: 8388608, "
+                           "resolution: [0.31415, 3.1415], "
                            "wrapping: [6.283, 0]}");
   }
   auto tree = load("cfg/pendulum/td_rbf.yaml", 1, overrides);

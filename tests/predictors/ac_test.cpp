@@ -12,8 +12,10 @@ predictor:
   alpha: 0.5
   beta: 0.25
   gamma: 0.9
-  lambda: )" + std::to_string(lambda) + R"(
-  update_method: )" + method + R"(
+  lambda: )" +
+         std::to_string(lambda) + R"(
+  update_method: )" +
+         method + R"(
   critic_projector: state
   critic_representation: v
   critic_trace: {type: trace/enumerated/replacing}
@@ -124,7 +126,8 @@ predictor:
   beta: 0.25
   gamma: 0.9
   lambda: 0
-  kappa: )" + std::to_string(kappa) + R"(
+  kappa: )" +
+         std::to_string(kappa) + R"(
   critic_projector: pair
   critic_representation: q
   actor_projector: state
@@ -133,10 +136,10 @@ predictor:
 }
 
 void fill_q(Chain& c) {
-  c.set_v("u", 0, 0.5);        // u(0) = 0.5: tile (0, 0)
-  c.set_q("q", 0, 1.5, 1);     // Q(0, a = 1.5): tile (0, 1)
-  c.set_q("q", 0, 0.5, 0.8);   // Q(0, u)
-  c.set_q("q", 1, 2, 2);       // Q(1, a' = 2)
+  c.set_v("u", 0, 0.5);       // u(0) = 0.5: tile (0, 0)
+  c.set_q("q", 0, 1.5, 1);    // Q(0, a = 1.5): tile (0, 1)
+  c.set_q("q", 0, 0.5, 0.8);  // Q(0, u)
+  c.set_q("q", 1, 2, 2);      // Q(1, a' = 2)
 }
 
 TEST(QAcPredictor, SarsaCriticAndCritiqueAgainstTheActorsAction) {
@@ -160,7 +163,7 @@ TEST(QAcPredictor, KappaScalesTheAdvantageOverTheActorsAction) {
 
 TEST(QAcPredictor, CritiqueReadsQOfTheActorsActionAfterTheCriticUpdate) {
   Chain c(q_ac(1));
-  c.set_v("u", 0, 1.2);   // the actor's action shares the executed action's tile
+  c.set_v("u", 0, 1.2);  // the actor's action shares the executed action's tile
   c.set_q("q", 0, 1.5, 1);
   Predictor& p = c.predictor();
   // y = 1 (absorbing); Q(0, 1.5) = Q(0, 1.2) += 0.5 * (1 - 1) = 0 -> critique 0
@@ -220,7 +223,7 @@ predictor:
   Predictor& p = c.predictor();
   // delta = 1 + 0.9*2 - 1 - (1.5 - 0.5)*0.4 = 1.4
   EXPECT_NEAR(p.criticize(transition(0, {1.5}, 1, 1, {0})), 1.4, 1e-12);
-  EXPECT_NEAR(c.v("mu", 0), 0.5 + 0.1 * 0.4, 1e-12);   // actor follows g (the old one)
+  EXPECT_NEAR(c.v("mu", 0), 0.5 + 0.1 * 0.4, 1e-12);  // actor follows g (the old one)
   EXPECT_NEAR(c.v("g", 0), 0.4 + 0.5 * 1.4 * 1.0, 1e-12);
   EXPECT_NEAR(c.v("v", 0), 1 + 0.25 * 1.4, 1e-12);
 }
@@ -235,7 +238,7 @@ predictor:
   Predictor& p = c.predictor();
   p.finalize();
   EXPECT_NEAR(p.criticize(transition(0, {0}, 1, 1, {0})), 1.0, 1e-12);  // predictor1's delta
-  p.finalize();  // clears predictor1's trace
+  p.finalize();                                                         // clears predictor1's trace
   p.update(transition(1, {0}, 2, 2, {0}));
   EXPECT_NEAR(c.v("v1", 0), 0.5, 1e-12);
   EXPECT_NEAR(c.v("v1", 1), 1.0, 1e-12);

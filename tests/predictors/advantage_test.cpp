@@ -10,8 +10,10 @@ predictor:
   type: predictor/advantage
   alpha: 0.5
   gamma: 0.9
-  lambda: )" + std::to_string(lambda) + R"(
-  kappa: )" + std::to_string(kappa) + R"(
+  lambda: )" +
+         std::to_string(lambda) + R"(
+  kappa: )" +
+         std::to_string(kappa) + R"(
   discretizer: actions
   projector: pair
   representation: a

@@ -9,7 +9,8 @@
 #include "chain_mdp.h"
 
 #if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
 #define GRL_NO_MALLOC_COUNT 1
 #endif
 #endif
@@ -59,39 +60,65 @@ std::vector<Case> cases() {
       "{type: mapping/policy/value/q, discretizer: actions, projector: pair, representation: q, "
       "sampler: {type: sampler/epsilon_greedy, epsilon: [0.1]}}";
   return {
-      {"sarsa", rep("q") + "predictor: {type: predictor/sarsa, projector: pair, representation: q, trace: " + trace + "}\n"},
-      {"td", rep("v") + "predictor: {type: predictor/td, projector: state, representation: v, trace: " + trace + "}\n"},
+      {"sarsa",
+       rep("q") + "predictor: {type: predictor/sarsa, projector: pair, representation: q, trace: " +
+           trace + "}\n"},
+      {"td", rep("v") +
+                 "predictor: {type: predictor/td, projector: state, representation: v, trace: " +
+                 trace + "}\n"},
       {"expected_sarsa", rep("q") + "policy: " + qpolicy +
-                             "\npredictor: {type: predictor/expected_sarsa, projector: pair, representation: q, policy: policy, "
-                             "trace: " + trace + "}\n"},
+                             "\npredictor: {type: predictor/expected_sarsa, projector: pair, "
+                             "representation: q, policy: policy, "
+                             "trace: " +
+                             trace + "}\n"},
       {"qv", rep("q") + rep("v") +
-                 "predictor: {type: predictor/qv, q_projector: pair, q_representation: q, v_projector: state, "
-                 "v_representation: v, trace: " + trace + "}\n"},
-      {"advantage", rep("q") + "predictor: {type: predictor/advantage, kappa: 0.5, discretizer: actions, projector: pair, "
-                               "representation: q, trace: " + trace + "}\n"},
+                 "predictor: {type: predictor/qv, q_projector: pair, q_representation: q, "
+                 "v_projector: state, "
+                 "v_representation: v, trace: " +
+                 trace + "}\n"},
+      {"advantage", rep("q") +
+                        "predictor: {type: predictor/advantage, kappa: 0.5, discretizer: actions, "
+                        "projector: pair, "
+                        "representation: q, trace: " +
+                        trace + "}\n"},
       {"ggq", rep("q", 2) + "policy: " + qpolicy +
-                  "\npredictor: {type: predictor/ggq, projector: pair, representation: q, policy: policy}\n"},
+                  "\npredictor: {type: predictor/ggq, projector: pair, representation: q, policy: "
+                  "policy}\n"},
       {"ac_action", rep("v") + rep("u") +
-                        "predictor: {type: predictor/ac/action, step_limit: [1], critic_projector: state, critic_representation: v, "
-                        "critic_trace: " + trace + ", actor_projector: state, actor_representation: u, actor_trace: " + trace + "}\n"},
-      {"ac_probability", rep("v") + rep("q") +
-                             "predictor: {type: predictor/ac/probability, critic_projector: state, critic_representation: v, "
-                             "critic_trace: " + trace + ", actor_projector: pair, actor_representation: q, actor_trace: " + trace +
-                             ", discretizer: actions}\n"},
+                        "predictor: {type: predictor/ac/action, step_limit: [1], critic_projector: "
+                        "state, critic_representation: v, "
+                        "critic_trace: " +
+                        trace + ", actor_projector: state, actor_representation: u, actor_trace: " +
+                        trace + "}\n"},
+      {"ac_probability",
+       rep("v") + rep("q") +
+           "predictor: {type: predictor/ac/probability, critic_projector: state, "
+           "critic_representation: v, "
+           "critic_trace: " +
+           trace + ", actor_projector: pair, actor_representation: q, actor_trace: " + trace +
+           ", discretizer: actions}\n"},
       {"ac_q", rep("q") + rep("u") +
-                   "predictor: {type: predictor/ac/q, kappa: 0.5, update_method: cacla, critic_projector: pair, critic_representation: q, "
-                   "critic_trace: " + trace + ", actor_projector: state, actor_representation: u}\n"},
+                   "predictor: {type: predictor/ac/q, kappa: 0.5, update_method: cacla, "
+                   "critic_projector: pair, critic_representation: q, "
+                   "critic_trace: " +
+                   trace + ", actor_projector: state, actor_representation: u}\n"},
       {"ac_qv", rep("q") + rep("v") + rep("u") +
-                    "predictor: {type: predictor/ac/qv, critic_q_projector: pair, critic_q_representation: q, "
-                    "critic_v_projector: state, critic_v_representation: v, critic_v_trace: " + trace +
-                    ", actor_projector: state, actor_representation: u}\n"},
+                    "predictor: {type: predictor/ac/qv, critic_q_projector: pair, "
+                    "critic_q_representation: q, "
+                    "critic_v_projector: state, critic_v_representation: v, critic_v_trace: " +
+                    trace + ", actor_projector: state, actor_representation: u}\n"},
       {"dpg", rep("v") + rep("g") + rep("u") +
-                  "predictor: {type: predictor/dpg, projector: state, critic_representation: v, critic_trace: " + trace +
-                  ", advantage_representation: g, actor_representation: u}\n"},
-      {"multi", rep("v") + rep("q") +
-                    "predictor: {type: predictor/multi, predictor1: {type: predictor/td, projector: state, representation: v, "
-                    "trace: " + trace + "}, predictor2: {type: predictor/sarsa, projector: pair, representation: q, trace: " +
-                    trace + "}}\n"},
+                  "predictor: {type: predictor/dpg, projector: state, critic_representation: v, "
+                  "critic_trace: " +
+                  trace + ", advantage_representation: g, actor_representation: u}\n"},
+      {"multi",
+       rep("v") + rep("q") +
+           "predictor: {type: predictor/multi, predictor1: {type: predictor/td, projector: state, "
+           "representation: v, "
+           "trace: " +
+           trace +
+           "}, predictor2: {type: predictor/sarsa, projector: pair, representation: q, trace: " +
+           trace + "}}\n"},
   };
 }
 
@@ -109,8 +136,9 @@ TEST_P(PredictorAllocation, UpdatesAllocateNothingAfterWarmUp) {
   Chain c(GetParam().yaml);
   Predictor& p = c.predictor();
   const std::vector<Transition> ts = {
-      transition(0, {1}, 1, 1, {0}),     transition(1, {0}, -1, 2, {1}), transition(2, {0.4}, 0.5, 1, {1}),
-      transition(1, {1}, 0.2, 0, {0}),   transition(0, {0}, 1, 1, {1}),  transition(1, {0.7}, 0.3, 2, {0}),
+      transition(0, {1}, 1, 1, {0}),     transition(1, {0}, -1, 2, {1}),
+      transition(2, {0.4}, 0.5, 1, {1}), transition(1, {1}, 0.2, 0, {0}),
+      transition(0, {0}, 1, 1, {1}),     transition(1, {0.7}, 0.3, 2, {0}),
       transition(2, {1}, 2, 2, {}, true)};
   for (int k = 0; k < 3; ++k) episode(p, ts);  // buffers and trace queues reach their sizes
   allocations = 0;

@@ -28,7 +28,9 @@ actions: {type: discretizer/uniform, min: [0], max: [1], steps: [2]}
 }
 
 inline std::string rep(const std::string& name, int outputs = 1) {
-  return name + ": {type: representation/parameterized/linear, init_min: [0], init_max: [0], memory: 65536, outputs: " +
+  return name +
+         ": {type: representation/parameterized/linear, init_min: [0], init_max: [0], memory: "
+         "65536, outputs: " +
          std::to_string(outputs) + "}\n";
 }
 
@@ -40,7 +42,8 @@ inline Vector vec(std::initializer_list<double> xs) {
 }
 
 inline Transition transition(double s, std::initializer_list<double> a, double r, double s2,
-                             std::initializer_list<double> a2, bool terminal = false, double tau = 1) {
+                             std::initializer_list<double> a2, bool terminal = false,
+                             double tau = 1) {
   Transition t;
   t.prev_obs = vec({s});
   t.prev_action = vec(a);
@@ -55,7 +58,8 @@ inline Transition transition(double s, std::initializer_list<double> a, double r
 // Reads and sets table entries of the representations in a built chain configuration.
 class Chain {
  public:
-  explicit Chain(const std::string& yaml, uint64_t seed = 0) : tree_(build(chain_yaml() + yaml, seed)) {
+  explicit Chain(const std::string& yaml, uint64_t seed = 0)
+      : tree_(build(chain_yaml() + yaml, seed)) {
     state_ = tree_->get<Projector>("state");
     pair_ = tree_->get<Projector>("pair");
   }
@@ -74,8 +78,12 @@ class Chain {
 
   // Output `o` of representation `name` at state s (V, actor) or at (s, a) (Q).
   double v(const std::string& name, double s, size_t o = 0) { return read(name, project(s), o); }
-  double q(const std::string& name, double s, double a, size_t o = 0) { return read(name, project(s, a), o); }
-  void set_v(const std::string& name, double s, double value, size_t o = 0) { write(name, project(s), value, o); }
+  double q(const std::string& name, double s, double a, size_t o = 0) {
+    return read(name, project(s, a), o);
+  }
+  void set_v(const std::string& name, double s, double value, size_t o = 0) {
+    write(name, project(s), value, o);
+  }
   void set_q(const std::string& name, double s, double a, double value, size_t o = 0) {
     write(name, project(s, a), value, o);
   }

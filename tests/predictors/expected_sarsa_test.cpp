@@ -1,4 +1,5 @@
-// predictor/expected_sarsa on the chain: the target averages Q(s', .) over the epsilon-greedy policy.
+// predictor/expected_sarsa on the chain: the target averages Q(s', .) over the epsilon-greedy
+// policy.
 #include "chain_mdp.h"
 
 namespace grl::testing {
@@ -16,7 +17,8 @@ predictor:
   type: predictor/expected_sarsa
   alpha: 0.5
   gamma: 0.9
-  lambda: )" + std::to_string(lambda) + R"(
+  lambda: )" +
+         std::to_string(lambda) + R"(
   projector: pair
   representation: q
   policy: policy

@@ -66,7 +66,8 @@ TEST(GgqPredictor, NeedsTwoOutputs) {
   EXPECT_NE(build_error(chain_yaml() + rep("q") + R"(
 target: {type: mapping/policy/value/q, discretizer: actions, projector: pair, representation: q, sampler: {type: sampler/greedy}}
 predictor: {type: predictor/ggq, projector: pair, representation: q, policy: target}
-)").find("outputs: 2"),
+)")
+                .find("outputs: 2"),
             std::string::npos);
 }
 

@@ -56,11 +56,13 @@ class MemoryImporter : public Importer {
 };
 
 GRL_REGISTER_TYPE(MemoryExporter, "exporter/test/memory", "In-memory transition log (tests only)");
-GRL_REGISTER_TYPE(MemoryImporter, "importer/test/memory", "In-memory transition log reader (tests only)");
+GRL_REGISTER_TYPE(MemoryImporter, "importer/test/memory",
+                  "In-memory transition log reader (tests only)");
 
 struct Case {
   const char* name;
-  std::string yaml;  // representations + a predictor at `predictor` with LOG in place of its logging keys
+  std::string
+      yaml;  // representations + a predictor at `predictor` with LOG in place of its logging keys
   std::vector<std::string> representations;
 };
 
@@ -68,23 +70,31 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 std::vector<Case> cases() {
   return {
-      {"td", rep("v") + R"(
+      {"td",
+       rep("v") + R"(
 predictor: {type: predictor/td, alpha: 0.5, gamma: 0.9, lambda: 0.5, projector: state, representation: v,
             trace: {type: trace/enumerated/replacing}, LOG}
-)", {"v"}},
-      {"sarsa", rep("q") + R"(
+)",
+       {"v"}},
+      {"sarsa",
+       rep("q") + R"(
 predictor: {type: predictor/sarsa, alpha: 0.5, gamma: 0.9, lambda: 0.5, projector: pair, representation: q,
             trace: {type: trace/enumerated/accumulating}, LOG}
-)", {"q"}},
-      {"qv", rep("q") + rep("v") + R"(
+)",
+       {"q"}},
+      {"qv",
+       rep("q") + rep("v") + R"(
 predictor: {type: predictor/qv, alpha: 0.5, beta: 0.3, gamma: 0.9, lambda: 0.5, q_projector: pair,
             q_representation: q, v_projector: state, v_representation: v, trace: {type: trace/enumerated/replacing}, LOG}
-)", {"q", "v"}},
-      {"ac_action", rep("v") + rep("u") + R"(
+)",
+       {"q", "v"}},
+      {"ac_action",
+       rep("v") + rep("u") + R"(
 predictor: {type: predictor/ac/action, alpha: 0.5, beta: 0.2, gamma: 0.9, lambda: 0.5, critic_projector: state,
             critic_representation: v, critic_trace: {type: trace/enumerated/replacing}, actor_projector: state,
             actor_representation: u, LOG}
-)", {"v", "u"}},
+)",
+       {"v", "u"}},
   };
 }
 
@@ -166,14 +176,16 @@ INSTANTIATE_TEST_SUITE_P(Predictors, LoggedPredictorTest, ::testing::ValuesIn(ca
 
 // The same round trip through the CSV exporter and importer, once they are registered.
 TEST(LoggedPredictor, CsvLogRoundTrip) {
-  if (Registry::instance().find("exporter/csv") == nullptr || Registry::instance().find("importer/csv") == nullptr)
+  if (Registry::instance().find("exporter/csv") == nullptr ||
+      Registry::instance().find("importer/csv") == nullptr)
     GTEST_SKIP() << "exporter/csv or importer/csv is not registered";
   const Case k = cases()[0];
   const std::string dir = temp_dir("logged_csv");
   std::vector<double> learned;
   {
     // Destroying the tree closes the log.
-    Chain learner(with_log(k.yaml, "exporter: {type: exporter/csv, file: " + dir + "/log, style: meshup}"));
+    Chain learner(
+        with_log(k.yaml, "exporter: {type: exporter/csv, file: " + dir + "/log, style: meshup}"));
     learner.tree().find("predictor")->reset(0);
     learn(learner.predictor());
     learned = values(learner, k);

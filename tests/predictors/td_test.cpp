@@ -78,10 +78,12 @@ TEST(TdPredictor, StepDurationDiscountsWithGammaAndLambdaToTheTau) {
 }
 
 TEST(TdPredictor, LambdaWithoutTraceIsAConfigurationError) {
-  EXPECT_NE(build_error(chain_yaml() + rep("v") +
-                        "predictor: {type: predictor/td, lambda: 0.5, projector: state, representation: v}\n")
-                .find("no trace"),
-            std::string::npos);
+  EXPECT_NE(
+      build_error(
+          chain_yaml() + rep("v") +
+          "predictor: {type: predictor/td, lambda: 0.5, projector: state, representation: v}\n")
+          .find("no trace"),
+      std::string::npos);
 }
 
 }  // namespace
