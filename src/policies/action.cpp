@@ -83,10 +83,10 @@ GRL_REGISTER_TYPE(ActionPolicy, "mapping/policy/action",
 class ActionProbabilityPolicy : public Policy {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Obj("discretizer", "discretizer.action", "Action discretizer"));
-    config->push_back(CRP::Obj("projector", "projector.pair",
+    config->push_back(CRP::Obj("discretizer", "discretizer", "Action discretizer"));
+    config->push_back(CRP::Obj("projector", "projector",
                                "Projects observation-action pairs onto representation space"));
-    config->push_back(CRP::Obj("representation", "representation.value/action",
+    config->push_back(CRP::Obj("representation", "representation",
                                "Action-probability representation"));
   }
 

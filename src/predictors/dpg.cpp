@@ -30,7 +30,7 @@ class DpgPredictor : public LoggedPredictor {
     config->push_back(CRP::Double("beta_a", "Actor learning rate", 0.01).range(0, 1).online());
     config->push_back(CRP::Double("gamma", "Discount rate", 0.97).range(0, 1));
     config->push_back(CRP::Double("lambda", "Trace decay rate", 0.65).range(0, 1));
-    config->push_back(CRP::Obj("projector", "projector.observation",
+    config->push_back(CRP::Obj("projector", "projector.state",
                                "Projects observations onto representation spaces"));
     config->push_back(CRP::Obj("critic_representation", "representation.value/state",
                                "State value function representation"));
@@ -39,7 +39,7 @@ class DpgPredictor : public LoggedPredictor {
         CRP::Obj("advantage_representation", "representation",
                  "Local advantage model representation (one output per action dimension)"));
     config->push_back(
-        CRP::Obj("actor_representation", "representation.action", "Action representation"));
+        CRP::Obj("actor_representation", "representation", "Action representation"));
   }
 
   void configure(Configuration& config) override {
