@@ -86,8 +86,8 @@ class ActionProbabilityPolicy : public Policy {
     config->push_back(CRP::Obj("discretizer", "discretizer", "Action discretizer"));
     config->push_back(CRP::Obj("projector", "projector",
                                "Projects observation-action pairs onto representation space"));
-    config->push_back(CRP::Obj("representation", "representation",
-                               "Action-probability representation"));
+    config->push_back(
+        CRP::Obj("representation", "representation", "Action-probability representation"));
   }
 
   void configure(Configuration& config) override {

@@ -38,8 +38,7 @@ class DpgPredictor : public LoggedPredictor {
     config->push_back(
         CRP::Obj("advantage_representation", "representation",
                  "Local advantage model representation (one output per action dimension)"));
-    config->push_back(
-        CRP::Obj("actor_representation", "representation", "Action representation"));
+    config->push_back(CRP::Obj("actor_representation", "representation", "Action representation"));
   }
 
   void configure(Configuration& config) override {
