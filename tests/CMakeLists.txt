@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # One test executable: every tests/**/*_test.cpp (tests mirror src/).
 file(GLOB_RECURSE GRL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(grl_tests ${GRL_TEST_SOURCES} support/test_util.cpp)
+add_executable(grl_tests ${GRL_TEST_SOURCES} support/test_util.cpp support/alloc_counter.cpp)
 target_include_directories(grl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(grl_tests PRIVATE grl GTest::gtest_main GTest::gmock)
 target_compile_definitions(grl_tests PRIVATE

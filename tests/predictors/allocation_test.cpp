@@ -8,41 +8,7 @@
 
 #include "chain_mdp.h"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-#define GRL_NO_MALLOC_COUNT 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define GRL_NO_MALLOC_COUNT 1
-#endif
-
-#if !defined(GRL_NO_MALLOC_COUNT) && defined(__GLIBC__)
-namespace {
-thread_local bool counting = false;
-thread_local size_t allocations = 0;
-}  // namespace
-
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void* malloc(size_t n) {
-  if (counting) ++allocations;
-  return __libc_malloc(n);
-}
-void* calloc(size_t n, size_t size) {
-  if (counting) ++allocations;
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, size_t n) {
-  if (counting) ++allocations;
-  return __libc_realloc(p, n);
-}
-}
-#define GRL_MALLOC_COUNT 1
-#endif
+#include "support/alloc_counter.h"
 
 namespace grl::testing {
 namespace {
@@ -130,9 +96,7 @@ void episode(Predictor& p, const std::vector<Transition>& ts) {
 class PredictorAllocation : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PredictorAllocation, UpdatesAllocateNothingAfterWarmUp) {
-#ifndef GRL_MALLOC_COUNT
-  GTEST_SKIP() << "malloc counting is not available in this build";
-#else
+  if (!allocation_counting_available()) GTEST_SKIP() << "malloc counting is not available in this build";
   Chain c(GetParam().yaml);
   Predictor& p = c.predictor();
   const std::vector<Transition> ts = {
@@ -141,12 +105,9 @@ TEST_P(PredictorAllocation, UpdatesAllocateNothingAfterWarmUp) {
       transition(0, {0}, 1, 1, {1}),     transition(1, {0.7}, 0.3, 2, {0}),
       transition(2, {1}, 2, 2, {}, true)};
   for (int k = 0; k < 3; ++k) episode(p, ts);  // buffers and trace queues reach their sizes
-  allocations = 0;
-  counting = true;
+  start_counting_allocations();
   for (int k = 0; k < 3; ++k) episode(p, ts);
-  counting = false;
-  EXPECT_EQ(allocations, 0u);
-#endif
+  EXPECT_EQ(stop_counting_allocations(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Predictors, PredictorAllocation, ::testing::ValuesIn(cases()),

@@ -6,47 +6,13 @@
 
 #include "grl/projectors/sample.h"
 #include "grl/representations/representation.h"
+#include "support/alloc_counter.h"
 #include "support/test_util.h"
-
-// Every heap allocation goes through malloc (operator new and Eigen's allocator both call it):
-// the test binary interposes malloc and friends, forwarding to glibc and counting while enabled.
-namespace {
-thread_local bool counting = false;
-thread_local size_t allocations = 0;
-}  // namespace
-
-extern "C" {
-void* __libc_malloc(size_t n);
-void* __libc_calloc(size_t n, size_t size);
-void* __libc_realloc(void* p, size_t n);
-void* malloc(size_t n) {
-  if (counting) ++allocations;
-  return __libc_malloc(n);
-}
-void* calloc(size_t n, size_t size) {
-  if (counting) ++allocations;
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, size_t n) {
-  if (counting) ++allocations;
-  return __libc_realloc(p, n);
-}
-}
 
 namespace grl {
 namespace {
 
-// Allocations made by f on its third call (the first two warm the buffers).
-template <class F>
-size_t allocations_of(F f) {
-  f();
-  f();
-  allocations = 0;
-  counting = true;
-  f();
-  counting = false;
-  return allocations;
-}
+using testing::allocations_of;
 
 Vector vec(std::initializer_list<double> v) {
   Vector r(static_cast<Eigen::Index>(v.size()));
@@ -56,6 +22,7 @@ Vector vec(std::initializer_list<double> v) {
 }
 
 TEST(Allocation, TheCounterSeesAllocations) {
+  if (!testing::allocation_counting_available()) GTEST_SKIP() << "no malloc counting in this build";
   std::vector<Vector> sink;
   sink.reserve(3);
   EXPECT_EQ(allocations_of([&] { sink.emplace_back(5); }), 1u);
