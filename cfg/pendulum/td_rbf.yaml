@@ -1,8 +1,7 @@
 # Policy evaluation on the pendulum: TD(lambda) learns the state values of a fixed policy (the
 # passive one, 0 V) from episodes that start anywhere on the circle, with a grid of triangular
 # radial basis functions. The learned V(s) approximates the discounted return of the policy from s.
-# The trace is accumulating: a replacing trace strips shared features from older weighted
-# projections, whose normalised updates then blow up on the few small weights left.
+# The trace is accumulating, as in textbook TD(lambda) with RBF features.
 # Run it with: grld cfg/pendulum/td_rbf.yaml
 experiment:
   type: experiment/online_learning

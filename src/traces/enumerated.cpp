@@ -24,7 +24,7 @@ class EnumeratedTrace : public Trace {
       TraceEntry& e = at(k);
       e.weight *= decay;
       if (replacing_ && p.kind == Projection::Kind::kIndex && e.projection.kind == Projection::Kind::kIndex)
-        remove_shared(&e.projection);
+        remove_shared(&e);
     }
     if (count_ == ring_.size()) grow();
     TraceEntry& entry = at(count_);
@@ -90,10 +90,25 @@ class EnumeratedTrace : public Trace {
   }
 
   // Replacing traces: a feature's eligibility comes only from its most recent visit, so older
-  // entries lose the indices the new projection shares with them.
-  void remove_shared(Projection* old) const {
-    for (int64_t& idx : old->indices)
-      if (idx != Projection::kInvalid && incoming(idx)) idx = Projection::kInvalid;
+  // entries lose the indices they share with the new projection. Representations normalise
+  // weighted updates by the projection's squared norm; so that the remaining features of a
+  // weighted entry keep the step they had, the entry's weight is scaled by the norm it kept.
+  void remove_shared(TraceEntry* e) const {
+    Projection& old = e->projection;
+    const bool weighted = !old.weights.empty();
+    double before = 0, after = 0;
+    for (size_t j = 0; j < old.indices.size(); ++j) {
+      int64_t& idx = old.indices[j];
+      if (idx == Projection::kInvalid) continue;
+      const double w2 = weighted ? old.weights[j] * old.weights[j] : 1.0;
+      before += w2;
+      if (incoming(idx)) {
+        idx = Projection::kInvalid;
+      } else {
+        after += w2;
+      }
+    }
+    if (weighted && after < before) e->weight *= std::max(after, 0.001) / std::max(before, 0.001);
   }
 
   bool replacing_;
