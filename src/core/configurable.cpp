@@ -44,7 +44,7 @@ const TypeInfo* Registry::find(const std::string& name) const {
   return nullptr;
 }
 
-const TypeInfo& Registry::resolve(const std::string& name) const {
+const TypeInfo& Registry::resolve(const std::string& name, const std::string& base) const {
   if (const TypeInfo* t = find(name)) return *t;
   if (name.empty()) throw ConfigError("the type is empty; expected a registered type name");
   // Shortened names: a unique suffix, preferring matches at a '/' boundary.
@@ -58,14 +58,30 @@ const TypeInfo& Registry::resolve(const std::string& name) const {
   };
   for (const auto& [n, info] : types_) consider(n, n);
   for (const auto& [alias, canonical] : aliases_) consider(alias, canonical);
-  const auto& matches = boundary.empty() ? plain : boundary;
+  std::vector<std::string> matches = boundary.empty() ? plain : boundary;
+  if (!base.empty()) {
+    std::vector<std::string> of_kind;
+    for (const std::string& m : matches)
+      if (types_.at(m).is_a(base)) of_kind.push_back(m);
+    if (!of_kind.empty()) matches = of_kind;
+  }
   if (matches.size() == 1) return types_.at(matches.front());
   if (matches.size() > 1) {
     throw ConfigError("type '" + name + "' is ambiguous: it could be " +
                       text::join(matches, ", ") + "; write the full name");
   }
-  const std::string hint = text::did_you_mean(name, all_names());
-  throw ConfigError("unknown type '" + name + "'", "", {}, hint);
+  if (base.empty()) {
+    throw ConfigError("unknown type '" + name + "'", "", {}, text::did_you_mean(name, all_names()));
+  }
+  // Suggest a type of the expected kind first.
+  std::vector<std::string> of_kind;
+  for (const std::string& n : all_names())
+    if (find(n)->is_a(base)) of_kind.push_back(n);
+  std::string hint = text::did_you_mean(name, of_kind);
+  if (hint.empty()) hint = text::did_you_mean(name, all_names());
+  throw ConfigError("unknown type '" + name + "'; expected a type starting with '" + base +
+                        "' (grlq " + base + " lists them)",
+                    "", {}, hint);
 }
 
 std::vector<const TypeInfo*> Registry::types() const {

@@ -31,7 +31,8 @@ struct TreeNode {
   TreeNode* parent = nullptr;
   std::vector<std::unique_ptr<TreeNode>> children;
   std::string text;  // scalar text, after environment substitution
-  SourceLocation loc;
+  SourceLocation loc;      // where the value starts
+  SourceLocation key_loc;  // where the key naming it is (the value's location for list items)
 
   // Instantiation results.
   State state = State::kPending;
@@ -79,6 +80,7 @@ struct TreeNode {
     n->name = name;
     n->text = text;
     n->loc = loc;
+    n->key_loc = key_loc;
     for (const auto& c : children) n->add_child(c->clone_source());
     return n;
   }
@@ -130,7 +132,8 @@ SourceLocation location_of(const YAML::Mark& mark, const std::string& file) {
 struct Loader {
   std::vector<std::string> include_stack;
 
-  std::unique_ptr<TreeNode> load_file(const std::string& filename) {
+  // `path` is the tree path the file's contents will have (for messages).
+  std::unique_ptr<TreeNode> load_file(const std::string& filename, const std::string& path = "") {
     if (!fs::exists(filename)) {
       std::string hint;
       const fs::path p(filename);
@@ -151,13 +154,21 @@ struct Loader {
     if (!in) throw ConfigError("cannot read configuration file '" + filename + "'");
     std::stringstream ss;
     ss << in.rdbuf();
-    return parse(ss.str(), filename);
+    return parse(ss.str(), filename, path);
   }
 
-  std::unique_ptr<TreeNode> parse(const std::string& yaml, const std::string& file) {
+  std::unique_ptr<TreeNode> parse(const std::string& yaml, const std::string& file,
+                                  const std::string& path = "") {
     YAML::Node root;
     try {
-      root = YAML::Load(yaml);
+      // yaml-cpp starts a new document after a complete flow collection ("[1, 2] + [3]" is two
+      // documents); anything after the first document would be dropped silently.
+      std::vector<YAML::Node> docs = YAML::LoadAll(yaml);
+      if (docs.size() > 1) {
+        throw ConfigError("YAML syntax error: expected one document, found more text after it", "",
+                          location_of(docs[1].Mark(), file));
+      }
+      if (!docs.empty()) root = docs.front();
     } catch (const YAML::ParserException& e) {
       throw ConfigError("YAML syntax error: " + e.msg, "", location_of(e.mark, file));
     } catch (const YAML::Exception& e) {
@@ -171,16 +182,19 @@ struct Loader {
     include_stack.push_back(file);
     std::string dir = file.empty() ? "." : fs::path(file).parent_path().string();
     if (dir.empty()) dir = ".";
-    auto node = convert(root, "", file, dir);
+    auto node = convert(root, "", file, dir, path);
     include_stack.pop_back();
     return node;
   }
 
   std::unique_ptr<TreeNode> convert(const YAML::Node& y, const std::string& name,
-                                    const std::string& file, const std::string& dir) {
+                                    const std::string& file, const std::string& dir,
+                                    const std::string& path) {
     auto n = std::make_unique<TreeNode>();
     n->name = name;
     n->loc = location_of(y.Mark(), file);
+    n->key_loc = n->loc;
+    auto child_path = [&](const std::string& key) { return path.empty() ? key : path + "/" + key; };
     switch (y.Type()) {
       case YAML::NodeType::Map: {
         n->kind = TreeNode::Kind::kMap;
@@ -190,17 +204,19 @@ struct Loader {
                               location_of(it->first.Mark(), file));
           }
           const std::string key = it->first.Scalar();
-          if (n->find_child(key)) {
-            throw ConfigError("duplicate key '" + key + "'", "",
-                              location_of(it->first.Mark(), file));
+          const SourceLocation key_loc = location_of(it->first.Mark(), file);
+          if (const TreeNode* first = n->find_child(key)) {
+            throw ConfigError("duplicate key '" + key + "' (first defined at line " +
+                                  std::to_string(first->key_loc.line) + "); expected each key once",
+                              path, key_loc);
           }
           if (key.empty() || key.find('/') != std::string::npos) {
-            throw ConfigError("invalid key '" + key + "': keys cannot be empty or contain '/'", "",
-                              location_of(it->first.Mark(), file));
+            throw ConfigError("invalid key '" + key + "': keys cannot be empty or contain '/'", path,
+                              key_loc);
           }
-          auto child = convert(it->second, key, file, dir);
-          if (!it->second.IsDefined() || it->second.IsNull())
-            child->loc = location_of(it->first.Mark(), file);
+          auto child = convert(it->second, key, file, dir, child_path(key));
+          if (!it->second.IsDefined() || it->second.IsNull()) child->loc = key_loc;
+          child->key_loc = key_loc;
           n->add_child(std::move(child));
         }
         break;
@@ -208,7 +224,10 @@ struct Loader {
       case YAML::NodeType::Sequence: {
         n->kind = TreeNode::Kind::kList;
         size_t i = 0;
-        for (const auto& item : y) n->add_child(convert(item, std::to_string(i++), file, dir));
+        for (const auto& item : y) {
+          const std::string key = std::to_string(i++);
+          n->add_child(convert(item, key, file, dir, child_path(key)));
+        }
         break;
       }
       case YAML::NodeType::Scalar: {
@@ -220,7 +239,7 @@ struct Loader {
           if (p.is_relative()) p = fs::path(dir) / p;
           std::error_code ec;
           if (fs::is_regular_file(p, ec)) {
-            auto included = load_file(p.lexically_normal().string());
+            auto included = load_file(p.lexically_normal().string(), path);
             included->name = name;
             return included;
           }
@@ -257,6 +276,7 @@ void merge_into(TreeNode* dst, std::unique_ptr<TreeNode> src) {
   dst->kind = src->kind;
   dst->text = src->text;
   dst->loc = src->loc;
+  dst->key_loc = src->key_loc;
   dst->children.clear();
   for (auto& child : src->children) dst->add_child(std::move(child));
 }
@@ -288,8 +308,15 @@ struct Instantiator {
     throw ConfigError(message, n->path(), n->loc, hint);
   }
 
-  void warn(const TreeNode* n, const std::string& message) {
-    std::string w = n->loc.known() ? n->loc.str() + ": " : "";
+  // A problem with the key itself (e.g. an unknown parameter name): points at the key.
+  [[noreturn]] void fail_key(const TreeNode* n, const std::string& message,
+                             const std::string& hint = "") {
+    throw ConfigError(message, n->path(), n->key_loc.known() ? n->key_loc : n->loc, hint);
+  }
+
+  void warn(const TreeNode* n, const std::string& message, bool at_key = false) {
+    const SourceLocation& loc = at_key && n->key_loc.known() ? n->key_loc : n->loc;
+    std::string w = loc.known() ? loc.str() + ": " : "";
     w += n->path() + ": " + message;
     tree.warnings_.push_back(w);
     log::warning("", w.substr(0));
@@ -415,8 +442,8 @@ struct Instantiator {
       case ParamKind::kObjectList: {
         if (text.empty() || text == "0" || text == "none" || text == "~") {
           if (!spec->optional) {
-            fail(n, "missing required object of type " + spec->type_string() + " (" +
-                        spec->description + ")");
+            fail(n, "expected " + article(spec) + " (" + spec->description + "), found '" + text +
+                        "'; this parameter is required");
           }
           n->value = spec->kind == ParamKind::kObject ? Value(std::monostate()) : Value(ObjectList());
           return;
@@ -538,7 +565,7 @@ struct Instantiator {
     }
     ExpressionResult r;
     try {
-      r = evaluate_expression(text, [&](const std::string& id) { return resolve_number(n, id, true); });
+      r = evaluate_expression(text, [&](const std::string& id) { return resolve_number(n, id, true, "a number"); });
     } catch (ConfigError& e) {
       throw e.with_path(n->path()).with_location(n->loc);
     }
@@ -553,7 +580,7 @@ struct Instantiator {
   Numeric numeric(TreeNode* n, const std::string& text, const std::string& expected) {
     ExpressionResult r;
     try {
-      r = evaluate_expression(text, [&](const std::string& id) { return resolve_number(n, id, false); });
+      r = evaluate_expression(text, [&](const std::string& id) { return resolve_number(n, id, false, expected); });
     } catch (ConfigError& e) {
       throw e.with_path(n->path()).with_location(n->loc);
     }
@@ -568,7 +595,8 @@ struct Instantiator {
 
   // Resolves an identifier inside an expression. `loose` (section values): unknown names are
   // not errors, the value just stays text.
-  std::optional<Numeric> resolve_number(TreeNode* n, const std::string& id, bool loose) {
+  std::optional<Numeric> resolve_number(TreeNode* n, const std::string& id, bool loose,
+                                        const std::string& expected) {
     TreeNode* t = lookup(n, id);
     if (t == nullptr || t == n) {
       if (!loose && id.find('/') != std::string::npos) {
@@ -580,14 +608,14 @@ struct Instantiator {
     ensure_built(n, t, id);
     if (t->object) {
       if (loose) return std::nullopt;
-      throw ConfigError("'" + id + "' is " + describe_node(t) + ", expected a number", n->path(),
-                        n->loc);
+      throw ConfigError("expected " + expected + ", found '" + id + "', which is " + describe_node(t),
+                        n->path(), n->loc);
     }
     if (auto* i = std::get_if<int64_t>(&t->value)) return Numeric::of(static_cast<double>(*i));
     if (auto* d = std::get_if<double>(&t->value)) return Numeric::of(*d);
     if (auto* v = std::get_if<Vector>(&t->value)) return Numeric::of(*v);
     if (loose) return std::nullopt;
-    throw ConfigError("'" + id + "' refers to " + describe_node(t) + ", expected a number",
+    throw ConfigError("expected " + expected + ", found '" + id + "', which is " + describe_node(t),
                       n->path(), n->loc);
   }
 
@@ -710,9 +738,13 @@ struct Instantiator {
     const std::string type_name = text::trim(type_node->text);
     const TypeInfo* info = nullptr;
     try {
-      info = &Registry::instance().resolve(type_name);
+      info = &Registry::instance().resolve(type_name, spec ? spec->base : "");
     } catch (ConfigError& e) {
       throw e.with_path(n->path()).with_location(type_node->loc);
+    }
+    if (spec != nullptr && spec->kind == ParamKind::kObjectList) {
+      fail(n, "expected a list of objects of type " + spec->base +
+                  ", found a single object; write it as a list ('- type: " + info->name + "')");
     }
     if (spec != nullptr && !info->is_a(spec->base)) {
       std::vector<std::string> candidates;
@@ -738,16 +770,18 @@ struct Instantiator {
                                  : "; expected one of: " + text::join(names, ", ");
         const std::string hint = text::did_you_mean(c->name, names);
         if (tree.options_.lenient) {
-          warn(c, message + (hint.empty() ? "" : " (" + hint + ")") + "; ignored (--lenient)");
+          warn(c, message + (hint.empty() ? "" : " (" + hint + ")") + "; ignored (--lenient)",
+               true);
           c->ignored = true;
           build(c, nullptr);
           continue;
         }
-        fail(c, message, hint);
+        fail_key(c, message, hint);
       }
       if (ps->provided()) {
-        fail(c, "'" + c->name + "' is provided by " + info->name +
-                    " and cannot be set in the configuration");
+        fail_key(c, "'" + c->name + "' is provided by " + info->name +
+                        " and cannot be set in the configuration; expected one of: " +
+                        text::join(n->request.names(), ", "));
       }
       build(c, ps);
     }
@@ -769,15 +803,15 @@ struct Instantiator {
         node->kind = TreeNode::Kind::kScalar;
       } else if (ps.is_object()) {
         if (!ps.optional) {
-          fail(n, "missing required parameter '" + ps.name + "' (" + ps.type_string() + ": " +
-                      ps.description + ")");
+          fail(n, "missing required parameter '" + ps.name + "': expected " + article(&ps) + " (" +
+                      ps.description + "), found nothing");
         }
         node->value = ps.kind == ParamKind::kObject ? Value(std::monostate()) : Value(ObjectList());
       } else {
         if (!ps.optional && ps.kind == ParamKind::kString &&
             std::get<std::string>(ps.default_value).empty()) {
-          fail(n, "missing required parameter '" + ps.name + "' (" + ps.type_string() + ": " +
-                      ps.description + ")");
+          fail(n, "missing required parameter '" + ps.name + "': expected " + article(&ps) + " (" +
+                      ps.description + "), found nothing");
         }
         node->value = ps.default_value;
       }
@@ -1095,9 +1129,18 @@ void ConfigTree::override_value(const std::string& path, const std::string& yaml
     cur = next;
   }
   Loader loader;
-  std::unique_ptr<TreeNode> value = loader.parse(yaml_value.empty() ? "~" : yaml_value, "command line");
+  std::unique_ptr<TreeNode> value;
+  try {
+    value = loader.parse(yaml_value.empty() ? "~" : yaml_value, "command line");
+  } catch (const ConfigError&) {
+    // Not YAML (e.g. "[1, 2] * 3" or "@text"): the text itself is the value.
+    value = std::make_unique<TreeNode>();
+    value->kind = TreeNode::Kind::kScalar;
+    value->text = substitute_environment(yaml_value, ".");
+  }
   value->name = segs.back();
   value->loc = {"command line", 0, 0};
+  value->key_loc = value->loc;
   if (TreeNode* existing = cur->find_child(segs.back())) {
     merge_into(existing, std::move(value));
   } else {

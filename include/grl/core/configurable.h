@@ -47,8 +47,11 @@ class Registry {
   // Exact name or alias; nullptr if unknown.
   const TypeInfo* find(const std::string& name) const;
   // Resolves exact names, aliases and unique suffixes ("policy/random"); throws ConfigError for
-  // unknown (with a did-you-mean hint) or ambiguous names (listing the candidates).
-  const TypeInfo& resolve(const std::string& name) const;
+  // unknown (with a did-you-mean hint) or ambiguous names (listing the candidates). With `base`
+  // (the kind a parameter requests, e.g. "random_generator"), suffixes are first matched against
+  // the types of that kind only, so `uniform` is random_generator/uniform where a generator is
+  // expected; the caller still checks that the result is of the kind.
+  const TypeInfo& resolve(const std::string& name, const std::string& base = "") const;
   // Canonical types in name order.
   std::vector<const TypeInfo*> types() const;
   std::vector<const TypeInfo*> types_with_prefix(const std::string& prefix) const;
