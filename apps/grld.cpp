@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -10,6 +11,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 #include "grl/core/log.h"
 #include "grl/core/stop.h"
@@ -57,6 +59,16 @@ class ProgressDisplay {
   ProgressDisplay(bool bar, bool quiet) : bar_(bar), quiet_(quiet), start_(Clock::now()) {}
 
   void operator()(const grl::Progress& p) {
+    if (p.reported) {
+      // The trial number is the first column of the output line (config facts 4.1).
+      if (p.run != run_) {
+        run_ = p.run;
+        trials_.clear();
+      }
+      int64_t trial = static_cast<int64_t>(trials_.size());
+      std::istringstream(p.line) >> trial;
+      trials_.push_back(trial);
+    }
     if (p.reported && !quiet_) {
       clear_bar();
       if (!header_done_) {
@@ -75,6 +87,8 @@ class ProgressDisplay {
   }
 
   void finish() { clear_bar(); }
+  // Trial numbers of the reported episodes of the last run.
+  const std::vector<int64_t>& trials() const { return trials_; }
 
  private:
   void draw(const grl::Progress& p, Clock::time_point now) {
@@ -109,38 +123,45 @@ class ProgressDisplay {
 
   bool bar_, quiet_;
   bool header_done_ = false, drawn_ = false;
+  int64_t run_ = -1;
+  std::vector<int64_t> trials_;
   Clock::time_point start_, last_draw_;
 };
 
-// A small text plot of the learning curve.
-void plot_curve(const grl::Vector& curve, std::ostream& os) {
-  if (curve.size() < 2) return;
-  const int width = std::min<int>(64, static_cast<int>(curve.size()));
-  const int height = 12;
-  std::vector<double> cols(static_cast<size_t>(width));
-  for (int c = 0; c < width; ++c) {
-    const Eigen::Index a = c * curve.size() / width, b = std::max<Eigen::Index>(a + 1, (c + 1) * curve.size() / width);
-    cols[static_cast<size_t>(c)] = curve.segment(a, b - a).mean();
+// A small line plot of the learning curve: one '*' per column at the level of its return (the mean
+// of its episodes when there are more episodes than columns), the lowest and highest return on the
+// vertical axis and the first and last trial number on the horizontal one.
+void plot_curve(const grl::Vector& curve, const std::vector<int64_t>& trials, std::ostream& os) {
+  const size_t n = static_cast<size_t>(curve.size());
+  if (n < 2) return;
+  const size_t width = std::min<size_t>(60, n);
+  const int height = 10;
+  std::vector<double> cols(width);
+  for (size_t c = 0; c < width; ++c) {
+    const size_t a = c * n / width, b = std::max(a + 1, (c + 1) * n / width);
+    cols[c] = curve.segment(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b - a)).mean();
   }
   const double lo = *std::min_element(cols.begin(), cols.end());
   const double hi = *std::max_element(cols.begin(), cols.end());
-  const double span = hi > lo ? hi - lo : 1;
-  os << "\nLearning curve (reported episode return, " << curve.size() << " points):\n";
+  const std::string top = grl::text::format_fixed(hi, 1), bottom = grl::text::format_fixed(lo, 1);
+  const int label = static_cast<int>(std::max(top.size(), bottom.size()));
+  os << "\nLearning curve (return of the " << n << " reported episodes):\n";
   for (int r = height - 1; r >= 0; --r) {
-    const double level = lo + span * (r + 0.5) / height;
-    std::string label = r == height - 1 ? grl::text::format_fixed(hi, 1)
-                        : r == 0        ? grl::text::format_fixed(lo, 1)
-                                        : "";
-    os << std::setw(12) << label << " |";
-    for (int c = 0; c < width; ++c) {
-      const int cell = static_cast<int>(std::floor((cols[static_cast<size_t>(c)] - lo) / span * height - 1e-9));
-      os << (cell == r ? '*' : (cell > r && level <= cols[static_cast<size_t>(c)] ? ':' : ' '));
+    std::string row;
+    for (size_t c = 0; c < width; ++c) {
+      const long level = hi > lo ? std::lround((cols[c] - lo) / (hi - lo) * (height - 1)) : 0;
+      row += level == r ? '*' : ' ';
     }
-    os << '\n';
+    row.erase(row.find_last_not_of(' ') + 1);
+    os << std::setw(label) << (r == height - 1 ? top : r == 0 ? bottom : "") << " |" << row << '\n';
   }
-  os << std::setw(12) << "" << " +" << std::string(static_cast<size_t>(width), '-') << "\n";
-  os << std::setw(14) << "first" << std::string(static_cast<size_t>(std::max(0, width - 9)), ' ')
-     << "last\n";
+  os << std::string(static_cast<size_t>(label), ' ') << " +" << std::string(width, '-') << '\n';
+  const bool known = trials.size() == n;
+  const std::string first = std::to_string(known ? trials.front() : 1);
+  const std::string last = std::to_string(known ? trials.back() : static_cast<int64_t>(n));
+  const size_t gap = width > first.size() + last.size() ? width - first.size() - last.size() : 1;
+  os << std::string(static_cast<size_t>(label) + 2, ' ') << first << std::string(gap, ' ') << last
+     << "  (trial)\n";
 }
 
 }  // namespace
@@ -225,7 +246,7 @@ int main(int argc, char** argv) {
   }
   display.finish();
   grl::set_progress_listener(nullptr);
-  if (status == 0 && !quiet) plot_curve(curve, std::cout);
+  if (status == 0 && !quiet) plot_curve(curve, display.trials(), std::cout);
   if (grl::stop_requested()) {
     std::cerr << "grld: interrupted; output files are complete up to the last finished episode"
               << std::endl;
