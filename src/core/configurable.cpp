@@ -44,6 +44,33 @@ const TypeInfo* Registry::find(const std::string& name) const {
   return nullptr;
 }
 
+namespace {
+// The closest type name to a misspelled one, comparing both with whole names and with their last
+// segments (so 'sarza' suggests predictor/sarsa); "" if nothing is plausibly meant.
+std::string closest_type(const std::string& name, const std::vector<std::string>& names) {
+  const size_t segments = static_cast<size_t>(std::count(name.begin(), name.end(), '/')) + 1;
+  std::vector<std::string> ends;
+  for (const std::string& n : names) {
+    size_t pos = n.size();
+    for (size_t k = 0; k < segments && pos != std::string::npos; ++k)
+      pos = pos == 0 ? std::string::npos : n.rfind('/', pos - 1);
+    ends.push_back(pos == std::string::npos ? n : n.substr(pos + 1));
+  }
+  const std::string whole = text::closest(name, names);
+  const std::string end = text::closest(name, ends);
+  if (whole.empty() && end.empty()) return "";
+  if (end.empty()) return whole;
+  const std::string& by_end = names[static_cast<size_t>(std::find(ends.begin(), ends.end(), end) - ends.begin())];
+  if (whole.empty()) return by_end;
+  return text::edit_distance(name, whole) <= text::edit_distance(name, end) ? whole : by_end;
+}
+
+std::string type_hint(const std::string& name, const std::vector<std::string>& names) {
+  const std::string c = closest_type(name, names);
+  return c.empty() ? "" : "did you mean '" + c + "'?";
+}
+}  // namespace
+
 const TypeInfo& Registry::resolve(const std::string& name, const std::string& base) const {
   if (const TypeInfo* t = find(name)) return *t;
   if (name.empty()) throw ConfigError("the type is empty; expected a registered type name");
@@ -71,14 +98,14 @@ const TypeInfo& Registry::resolve(const std::string& name, const std::string& ba
                       text::join(matches, ", ") + "; write the full name");
   }
   if (base.empty()) {
-    throw ConfigError("unknown type '" + name + "'", "", {}, text::did_you_mean(name, all_names()));
+    throw ConfigError("unknown type '" + name + "'", "", {}, type_hint(name, all_names()));
   }
   // Suggest a type of the expected kind first.
   std::vector<std::string> of_kind;
   for (const std::string& n : all_names())
     if (find(n)->is_a(base)) of_kind.push_back(n);
-  std::string hint = text::did_you_mean(name, of_kind);
-  if (hint.empty()) hint = text::did_you_mean(name, all_names());
+  std::string hint = type_hint(name, of_kind);
+  if (hint.empty()) hint = type_hint(name, all_names());
   throw ConfigError("unknown type '" + name + "'; expected a type starting with '" + base +
                         "' (grlq " + base + " lists them)",
                     "", {}, hint);
