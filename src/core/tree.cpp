@@ -129,26 +129,28 @@ SourceLocation location_of(const YAML::Mark& mark, const std::string& file) {
   return loc;
 }
 
+// "did you mean 'cfg/pendulum/sarsa_tc.yaml'?" for a file that does not exist.
+std::string file_hint(const std::string& filename) {
+  const fs::path p(filename);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "";
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    names.push_back(
+        (p.has_parent_path() ? dir / entry.path().filename() : entry.path().filename()).string());
+  }
+  return text::did_you_mean(filename, names);
+}
+
 struct Loader {
   std::vector<std::string> include_stack;
 
   // `path` is the tree path the file's contents will have (for messages).
   std::unique_ptr<TreeNode> load_file(const std::string& filename, const std::string& path = "") {
     if (!fs::exists(filename)) {
-      std::string hint;
-      const fs::path p(filename);
-      const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-      std::error_code ec;
-      if (fs::is_directory(dir, ec)) {
-        std::vector<std::string> names;
-        for (const auto& entry : fs::directory_iterator(dir, ec)) {
-          names.push_back((p.has_parent_path() ? dir / entry.path().filename()
-                                               : entry.path().filename())
-                              .string());
-        }
-        hint = text::did_you_mean(filename, names);
-      }
-      throw ConfigError("configuration file '" + filename + "' does not exist", "", {}, hint);
+      throw ConfigError("configuration file '" + filename + "' does not exist", "", {},
+                        file_hint(filename));
     }
     std::ifstream in(filename);
     if (!in) throw ConfigError("cannot read configuration file '" + filename + "'");
@@ -637,6 +639,16 @@ struct Instantiator {
       build(t, nullptr);
       return;
     }
+    // A plain parameter of an object that is being built (the referring object itself or one of
+    // its owners) is evaluated on demand: its declaration is already known.
+    TreeNode* owner = t->parent;
+    if (plain && owner && owner->state == TreeNode::State::kBuilding && owner->type != nullptr) {
+      const ParamSpec* ps = owner->request.find(t->name);
+      if (ps && !ps->is_object() && !ps->provided()) {
+        build(t, ps);
+        return;
+      }
+    }
     fail(from, "reference '" + path + "' points to '" + t->path() + "', which is defined later" +
                    (t->loc.line ? " (line " + std::to_string(t->loc.line) + ")" : "") +
                    "; references can only point to what is defined before them");
@@ -644,6 +656,15 @@ struct Instantiator {
 
   TreeNode* reference(TreeNode* n, const std::string& path, const ParamSpec* spec) {
     TreeNode* t = lookup(n, path);
+    if ((t == nullptr || t == n) && text::ends_with(path, ".yaml")) {
+      // Meant as an include (relative to the file the value is in), but there is no such file.
+      fs::path file(path);
+      if (file.is_relative() && fs::path(n->loc.file).has_parent_path())
+        file = fs::path(n->loc.file).parent_path() / file;
+      fail(n, "expected an object of type " + spec->type_string() + ", found '" + path +
+                  "', which is not an existing file ('" + file.string() + "')",
+           file_hint(file.string()));
+    }
     if (t == nullptr || t == n) {
       fail(n, "expected an object of type " + spec->type_string() + ", found '" + path +
                   "', which is neither a known path nor an object",
