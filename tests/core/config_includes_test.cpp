@@ -89,6 +89,18 @@ TEST(ConfigIncludes, IncludeCycleIsAnError) {
   EXPECT_TRUE(contains(e, "a.yaml")) << e;
 }
 
+TEST(ConfigIncludes, MisspelledIncludeWhereAnObjectIsExpectedSuggestsTheFile) {
+  const fs::path dir = temp_dir("include_typo");
+  write(dir / "main.yaml", "p:\n  type: testing/probe\n  generator: parts/genrator.yaml\n");
+  write(dir / "parts/generator.yaml", "type: random_generator/uniform\n");
+  const std::string e = build_file_error((dir / "main.yaml").string());
+  EXPECT_TRUE(contains(e, "main.yaml:3:14: ")) << e;
+  EXPECT_TRUE(contains(e, "p/generator: ")) << e;
+  EXPECT_TRUE(contains(e, "expected an object of type random_generator")) << e;
+  EXPECT_TRUE(contains(e, "not an existing file")) << e;
+  EXPECT_TRUE(contains(e, "did you mean '" + (dir / "parts/generator.yaml").string() + "'?")) << e;
+}
+
 TEST(ConfigIncludes, MissingYamlFileStaysText) {
   auto tree = build("p: {type: testing/probe, label: not_there.yaml}");
   EXPECT_EQ(tree->get<Probe>("p")->label, "not_there.yaml");

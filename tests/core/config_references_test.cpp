@@ -191,6 +191,29 @@ b:
   EXPECT_TRUE(contains(e, "defined later (line 5)")) << e;
 }
 
+TEST(ConfigReferences, PlainParametersOfTheObjectsBeingBuiltMayBeReferencedBeforeTheirLine) {
+  auto tree = build(R"(
+p:
+  type: testing/probe
+  values: ../limits * 2
+  parts:
+    - {type: testing/probe, count: ../../../count + 1}
+  count: 3
+  limits: [1, 2]
+)");
+  EXPECT_EQ(tree->get<Probe>("p")->values, vec({2, 4}));
+  EXPECT_EQ(tree->get<Probe>("p")->parts[0]->count, 4);
+  // A later object is still a forward reference.
+  const std::string e = build_error(R"(
+p:
+  type: testing/probe
+  parts: [q]
+q: {type: testing/probe}
+)");
+  EXPECT_TRUE(contains(e, "p/parts")) << e;
+  EXPECT_TRUE(contains(e, "defined later (line 5)")) << e;
+}
+
 TEST(ConfigReferences, CycleIsAnError) {
   const std::string e = build_error(R"(
 p:
