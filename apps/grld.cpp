@@ -178,7 +178,13 @@ int main(int argc, char** argv) {
   app.add_option("inputs", inputs, "Configuration files, inline YAML, or path=value overrides")
       ->required();
   app.add_option("-s,--seed", seed, "Random seed (default: the configuration's 'seed', else 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            const bool digits = !value.empty() && value.size() <= 18 &&
+                                value.find_first_not_of("0123456789") == std::string::npos;
+            return digits ? "" : "expected a non-negative integer, found '" + value + "'";
+          },
+          "SEED"));
   app.add_flag("-v,--verbose", verbose, "More log output (repeatable)");
   app.add_flag("-q,--quiet", quiet, "Print only errors and the final summary");
   app.add_flag("--dry-run", dry_run, "Build and validate the configuration, run nothing");
@@ -188,7 +194,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // Usage errors exit with 1 like configuration errors; --help and --version with 0.
+    return app.exit(e) == 0 ? 0 : 1;
   }
   grl::log::set_level(quiet ? grl::log::kWarning : grl::log::kInfo + verbose);
 

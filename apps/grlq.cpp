@@ -195,7 +195,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // Usage errors exit with 1 like configuration errors; --help and --version with 0.
+    return app.exit(e) == 0 ? 0 : 1;
   }
   const grl::Registry& registry = grl::Registry::instance();
   if (roles) {
