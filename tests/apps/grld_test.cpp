@@ -161,6 +161,17 @@ TEST(Grld, ConfigurationErrorsAreOneReadableLineAndExitCodeOne) {
   EXPECT_TRUE(contains(out, "blocker")) << out;
 }
 
+TEST(Grld, UsageErrorsExitWithOneAndHelpWithZero) {
+  std::string out;
+  EXPECT_EQ(grld("", &out), 1) << out;
+  EXPECT_TRUE(contains(out, "inputs is required")) << out;
+  EXPECT_EQ(grld("--no-such-option " + reference_config(), &out), 1) << out;
+  EXPECT_EQ(grld("-s -1 " + reference_config(), &out), 1) << out;
+  EXPECT_TRUE(contains(out, "--seed: expected a non-negative integer, found '-1'")) << out;
+  EXPECT_EQ(grld("--help", &out), 0) << out;
+  EXPECT_TRUE(contains(out, "--dry-run")) << out;
+}
+
 TEST(Grld, MissingFileSuggestsASimilarOne) {
   std::string out;
   const std::string wrong = source_path("cfg/pendulum/sarsa_t.yaml");

@@ -113,6 +113,13 @@ TEST(Grlq, UnknownTypeIsAnErrorWithAHint) {
   EXPECT_TRUE(contains(out, "did you mean 'predictor/sarsa'?")) << out;
 }
 
+TEST(Grlq, UsageErrorsExitWithOne) {
+  std::string out;
+  EXPECT_EQ(grlq("--no-such-option", &out), 1) << out;
+  EXPECT_EQ(grlq("--help", &out), 0) << out;
+  EXPECT_TRUE(contains(out, "--markdown")) << out;
+}
+
 TEST(Grlq, RolesAreListed) {
   std::string out;
   ASSERT_EQ(grlq("--roles", &out), 0) << out;
