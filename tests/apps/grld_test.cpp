@@ -300,6 +300,42 @@ TEST(Grld, InterruptLeavesACompleteOutputFileAndExitCode130) {
   for (const auto& r : rows) EXPECT_EQ(r.size(), rows[0].size()) << "a line is incomplete";
 }
 
+TEST(Grld, SavedPolicyIsLoadedByLoadFileAndRefusedByAnotherConfiguration) {
+  const std::string dir = temp_dir("grld_save_load");
+  std::string out;
+  // 10 learning episodes, one greedy test; the policy is saved at the end of the run.
+  ASSERT_EQ(grld("-q -s 1 " + reference_config() +
+                     " experiment/trials=11 experiment/save_every=run experiment/output=" +
+                     quoted(dir + "/learned"),
+                 &out),
+            0)
+      << out;
+  ASSERT_TRUE(fs::exists(dir + "/learned-run0-_experiment_agent_policy_representation.dat"));
+  const auto learned = rows_of(dir + "/learned-0.txt");
+  ASSERT_EQ(learned.size(), 1u);
+  // A new run (another seed) that loads it and tests at once repeats the greedy test episode.
+  ASSERT_EQ(
+      grld("-q -s 2 " + reference_config() + " experiment/trials=1 experiment/test_interval=0 " +
+               quoted("experiment/load_file=" + dir + "/learned-run$run") +
+               " experiment/output=" + quoted(dir + "/loaded"),
+           &out),
+      0)
+      << out;
+  const auto loaded = rows_of(dir + "/loaded-0.txt");
+  ASSERT_EQ(loaded.size(), 1u);
+  EXPECT_EQ(loaded[0][2], learned[0][2]) << "episode reward differs";
+  // Another representation size refuses the file.
+  const int status =
+      grld("-q " + reference_config() +
+               " experiment/trials=1 experiment/agent/policy/representation/memory=1000 " +
+               quoted("experiment/load_file=" + dir + "/learned-run$run"),
+           &out);
+  expect_one_error_line(
+      status, out,
+      {"experiment/agent/policy/representation: ",
+       "learned-run0-_experiment_agent_policy_representation.dat", "from another configuration"});
+}
+
 // The plot: rows between the title and the axis, as (label, row text).
 struct Plot {
   std::vector<std::pair<std::string, std::string>> rows;
