@@ -271,6 +271,27 @@ TEST(Grld, SameSeedGivesIdenticalOutputAndAnotherSeedDiffers) {
   EXPECT_NE(without_wall_time(c), without_wall_time(a));
 }
 
+TEST(Grld, RunAloneEqualsTheSameRunAfterOthers) {
+  const std::string dir = temp_dir("grld_runs");
+  std::string out;
+  ASSERT_EQ(
+      grld("-q -s 3 " + reference_config() +
+               " experiment/trials=33 experiment/runs=2 experiment/output=" + quoted(dir + "/both"),
+           &out),
+      0)
+      << out;
+  ASSERT_EQ(grld("-q -s 3 " + reference_config() +
+                     " experiment/trials=33 experiment/run_offset=1 experiment/output=" +
+                     quoted(dir + "/alone"),
+                 &out),
+            0)
+      << out;
+  const auto first = rows_of(dir + "/both-0.txt"), second = rows_of(dir + "/both-1.txt");
+  ASSERT_EQ(second.size(), 3u);
+  EXPECT_NE(without_wall_time(first), without_wall_time(second));  // runs differ
+  EXPECT_EQ(without_wall_time(rows_of(dir + "/alone-1.txt")), without_wall_time(second));
+}
+
 TEST(Grld, InterruptLeavesACompleteOutputFileAndExitCode130) {
   const std::string dir = temp_dir("grld_sigint");
   const std::string part = dir + "/out-0.txt.part";
