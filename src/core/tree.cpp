@@ -567,7 +567,8 @@ struct Instantiator {
     }
     ExpressionResult r;
     try {
-      r = evaluate_expression(text, [&](const std::string& id) { return resolve_number(n, id, true, "a number"); });
+      r = evaluate_expression(
+          text, [&](const std::string& id) { return resolve_number(n, id, true, "a number"); });
     } catch (ConfigError& e) {
       throw e.with_path(n->path()).with_location(n->loc);
     }
@@ -582,7 +583,8 @@ struct Instantiator {
   Numeric numeric(TreeNode* n, const std::string& text, const std::string& expected) {
     ExpressionResult r;
     try {
-      r = evaluate_expression(text, [&](const std::string& id) { return resolve_number(n, id, false, expected); });
+      r = evaluate_expression(
+          text, [&](const std::string& id) { return resolve_number(n, id, false, expected); });
     } catch (ConfigError& e) {
       throw e.with_path(n->path()).with_location(n->loc);
     }
@@ -610,15 +612,17 @@ struct Instantiator {
     ensure_built(n, t, id);
     if (t->object) {
       if (loose) return std::nullopt;
-      throw ConfigError("expected " + expected + ", found '" + id + "', which is " + describe_node(t),
-                        n->path(), n->loc);
+      throw ConfigError(
+          "expected " + expected + ", found '" + id + "', which is " + describe_node(t), n->path(),
+          n->loc);
     }
     if (auto* i = std::get_if<int64_t>(&t->value)) return Numeric::of(static_cast<double>(*i));
     if (auto* d = std::get_if<double>(&t->value)) return Numeric::of(*d);
     if (auto* v = std::get_if<Vector>(&t->value)) return Numeric::of(*v);
     if (loose) return std::nullopt;
-    throw ConfigError("expected " + expected + ", found '" + id + "', which is " + describe_node(t),
-                      n->path(), n->loc);
+    throw ConfigError(
+        "expected " + expected + ", found '" + id + "', which is " + describe_node(t), n->path(),
+        n->loc);
   }
 
   // A referenced node must have been built before the referring one (document order), except
@@ -1150,10 +1154,12 @@ void ConfigTree::override_value(const std::string& path, const std::string& yaml
     cur = next;
   }
   Loader loader;
+  const std::string where = path[0] == '/' ? path.substr(1) : path;
   std::unique_ptr<TreeNode> value;
   try {
-    value = loader.parse(yaml_value.empty() ? "~" : yaml_value, "command line");
-  } catch (const ConfigError&) {
+    value = loader.parse(yaml_value.empty() ? "~" : yaml_value, "command line", where);
+  } catch (const ConfigError& e) {
+    if (e.location().file != "command line") throw;  // e.g. an error in an included file
     // Not YAML (e.g. "[1, 2] * 3" or "@text"): the text itself is the value.
     value = std::make_unique<TreeNode>();
     value->kind = TreeNode::Kind::kScalar;
