@@ -69,7 +69,7 @@ class GridPositionProjector : public GridProjector {
 };
 
 GRL_REGISTER_TYPE(GridIndexProjector, "projector/grid/index",
-                  "Discretizes continuous input to a linear grid index");
+                  "Discretizes continuous input to a linear grid index", "projector/grid");
 GRL_REGISTER_TYPE(GridPositionProjector, "projector/grid/position",
                   "Discretizes continuous input to a grid center position");
 
