@@ -2,6 +2,7 @@
 // checked-in docs/reference.md being current.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -29,36 +30,66 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-// The library's types (the test binary also registers test-only testing/* types).
-std::vector<const TypeInfo*> library_types(const std::string& prefix = "") {
-  std::vector<const TypeInfo*> out;
-  for (const TypeInfo* t : Registry::instance().types_with_prefix(prefix))
-    if (t->name.rfind("testing/", 0) != 0) out.push_back(t);
+// The first word of every line.
+std::vector<std::string> first_words(const std::string& text) {
+  std::vector<std::string> out;
+  for (const std::string& line : lines_of(text)) {
+    std::istringstream in(line);
+    std::string word;
+    in >> word;
+    out.push_back(word);
+  }
   return out;
+}
+
+// The types grlq lists (the library's). This test binary registers the same types plus test-only
+// ones (testing/probe, exporter/test/memory, ...), whose names contain "test".
+std::vector<const TypeInfo*> listed_types() {
+  std::string out;
+  EXPECT_EQ(grlq("", &out), 0) << out;
+  std::vector<const TypeInfo*> types;
+  for (const std::string& name : first_words(out)) {
+    const TypeInfo* t = Registry::instance().find(name);
+    EXPECT_NE(t, nullptr) << name << " is listed by grlq but not registered";
+    if (t) types.push_back(t);
+  }
+  return types;
+}
+
+size_t listed_with_prefix(const std::string& prefix) {
+  size_t n = 0;
+  for (const TypeInfo* t : listed_types()) n += t->name.rfind(prefix, 0) == 0;
+  return n;
 }
 
 TEST(Grlq, ListsEveryTypeWithItsDescription) {
   std::string out;
   ASSERT_EQ(grlq("", &out), 0) << out;
   const std::vector<std::string> lines = lines_of(out);
-  const auto types = library_types();
-  ASSERT_EQ(lines.size(), types.size()) << out;
-  for (size_t i = 0; i < types.size(); ++i) {
-    std::istringstream in(lines[i]);
-    std::string name;
-    in >> name;
-    EXPECT_EQ(name, types[i]->name) << lines[i];
-    EXPECT_TRUE(contains(lines[i], types[i]->description)) << lines[i];
+  const std::vector<std::string> names = first_words(out);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const TypeInfo* t = Registry::instance().find(names[i]);
+    ASSERT_NE(t, nullptr) << lines[i];
+    EXPECT_EQ(t->name, names[i]) << "aliases are not listed: " << lines[i];
+    EXPECT_TRUE(contains(lines[i], t->description)) << lines[i];
+    if (i > 0) EXPECT_LT(names[i - 1], names[i]) << "not in name order";
   }
+  // Every registered type is listed, except the test-only ones of this test binary.
+  for (const TypeInfo* t : Registry::instance().types()) {
+    if (std::find(names.begin(), names.end(), t->name) == names.end())
+      EXPECT_TRUE(contains(t->name, "test")) << t->name << " is registered but not listed";
+  }
+  for (const char* core : {"experiment/online_learning", "predictor/sarsa", "projector/tile_coding",
+                           "mapping/policy/value/q", "task/pendulum/swingup"})
+    EXPECT_NE(std::find(names.begin(), names.end(), core), names.end()) << core;
 }
 
 TEST(Grlq, PrefixListsOnlyMatchingTypes) {
   std::string out;
   ASSERT_EQ(grlq("mapping/policy", &out), 0) << out;
-  const auto types = library_types("mapping/policy");
-  ASSERT_GE(types.size(), 2u);
   const std::vector<std::string> lines = lines_of(out);
-  ASSERT_EQ(lines.size(), types.size()) << out;
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_EQ(lines.size(), listed_with_prefix("mapping/policy")) << out;
   for (const std::string& line : lines) EXPECT_EQ(line.rfind("mapping/policy/", 0), 0u) << line;
   EXPECT_TRUE(contains(out, "mapping/policy/random")) << out;
 }
@@ -133,7 +164,7 @@ TEST(Grlq, JsonParsesAndDescribesEveryType) {
       "types = json.load(sys.stdin)\n"
       "names = [t['name'] for t in types]\n"
       "assert len(names) == " +
-      std::to_string(library_types().size()) +
+      std::to_string(listed_types().size()) +
       ", len(names)\n"
       "sarsa = [t for t in types if t['name'] == 'predictor/sarsa'][0]\n"
       "assert 'predictor/critic/sarsa' in sarsa['aliases']\n"
@@ -160,14 +191,14 @@ TEST(Grlq, JsonParsesAndDescribesEveryType) {
           &out),
       0)
       << out;
-  EXPECT_EQ(out, std::to_string(library_types("predictor").size()) + "\n");
+  EXPECT_EQ(out, std::to_string(listed_with_prefix("predictor")) + "\n");
 }
 
 TEST(Grlq, MarkdownHasASectionPerType) {
   std::string out;
   ASSERT_EQ(grlq("--markdown", &out), 0) << out;
   EXPECT_EQ(out.rfind("# GRL type reference", 0), 0u);
-  for (const TypeInfo* t : library_types()) {
+  for (const TypeInfo* t : listed_types()) {
     EXPECT_TRUE(contains(out, "\n### " + t->name + "\n\n" + t->description + "\n")) << t->name;
   }
   EXPECT_TRUE(contains(out, "| `alpha` | `double` | 0.2 | [0, 1] | online | Learning rate |"))

@@ -160,7 +160,8 @@ TEST(ConfigTypeNames, EverySpellingOfSection7ResolvesToTheSameType) {
     ++covered;
     for (const std::string& name : group) {
       const std::string e = resolve_error(name);
-      ASSERT_EQ(e, "") << name << " (a spelling of " << type->name << ")";
+      EXPECT_EQ(e, "") << name << " (a spelling of " << type->name << ")";
+      if (!e.empty()) continue;
       EXPECT_EQ(&r.resolve(name), type)
           << name << " resolves to " << r.resolve(name).name << ", expected " << type->name;
     }
@@ -168,12 +169,15 @@ TEST(ConfigTypeNames, EverySpellingOfSection7ResolvesToTheSameType) {
   // The types of the first experiment are always there.
   EXPECT_GE(covered, 6);
   for (const auto& [old_name, targets] : kSplit) {
+    // Where the manual itself still has the old name (projector/rbf), it is the canonical type.
+    if (r.find(old_name) != nullptr && r.find(old_name)->name == old_name) continue;
     std::set<const TypeInfo*> present;
     for (const std::string& t : targets)
       if (const TypeInfo* info = r.find(t)) present.insert(info);
     if (present.empty()) continue;
     const std::string e = resolve_error(old_name);
-    ASSERT_EQ(e, "") << old_name;
+    EXPECT_EQ(e, "") << old_name;
+    if (!e.empty()) continue;
     EXPECT_TRUE(present.count(&r.resolve(old_name)))
         << old_name << " resolves to " << r.resolve(old_name).name;
   }
