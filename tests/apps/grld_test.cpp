@@ -172,6 +172,24 @@ TEST(Grld, UsageErrorsExitWithOneAndHelpWithZero) {
   EXPECT_TRUE(contains(out, "--dry-run")) << out;
 }
 
+TEST(Grld, ProgressBarOnlyOnATerminal) {
+  std::string out;
+  if (run_command("script -qec true /dev/null", &out) != 0)
+    GTEST_SKIP() << "no pseudo-terminal (script)";
+  const std::string run = binary_path("grld") + " " + reference_config() + " experiment/trials=33";
+  ASSERT_EQ(run_command("script -qec " + quoted(run) + " /dev/null", &out), 0) << out;
+  EXPECT_TRUE(contains(out, "\r\033[K")) << out;
+  EXPECT_TRUE(contains(out, "] episode ")) << out;
+  EXPECT_TRUE(contains(out, "/33 |")) << out;           // episode count and limit
+  EXPECT_TRUE(contains(out, "| last return ")) << out;  // after the first test episode
+  // Plain lines when the output is not a terminal, or with --plain.
+  ASSERT_EQ(run_command(run, &out), 0) << out;
+  EXPECT_FALSE(contains(out, "\r")) << out;
+  EXPECT_FALSE(contains(out, "] episode ")) << out;
+  ASSERT_EQ(run_command("script -qec " + quoted(run + " --plain") + " /dev/null", &out), 0) << out;
+  EXPECT_FALSE(contains(out, "] episode ")) << out;
+}
+
 TEST(Grld, MissingFileSuggestsASimilarOne) {
   std::string out;
   const std::string wrong = source_path("cfg/pendulum/sarsa_t.yaml");

@@ -2,6 +2,8 @@
 // provided under that role, when exactly one value is provided.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/probe.h"
 #include "support/test_util.h"
 
@@ -35,6 +37,31 @@ disc: {type: discretizer/uniform, steps: [5]}
   const Configuration& disc = tree->find("disc")->configuration();
   EXPECT_EQ(disc.get<Vector>("min")[0], -3);
   EXPECT_EQ(disc.get<Vector>("max")[0], 3);
+}
+
+TEST(ConfigSystem, TheRoleOfTheRequestingParameterSelectsTheProvidedValue) {
+  // The same discretizer type spans the observations where 'discretizer.observation' is
+  // requested, and the actions where 'discretizer.action' is (mapping/policy/value/q).
+  auto tree = build(kEnvironment + std::string(R"(
+p:
+  type: testing/probe
+  grid: {type: discretizer/uniform, steps: [2, 3]}
+)"));
+  const Configuration& grid = tree->find("p/grid")->configuration();
+  ASSERT_EQ(grid.get<Vector>("min").size(), 2);
+  EXPECT_EQ(grid.get<Vector>("min")[1], -12 * M_PI);
+  EXPECT_EQ(grid.get<Vector>("max")[0], 2 * M_PI);
+  auto q = build(kEnvironment + std::string(R"(
+q:
+  type: mapping/policy/value/q
+  discretizer: {type: discretizer/uniform, steps: [3]}
+  projector: {type: projector/tile_coding, tilings: 1, memory: 64, resolution: [1, 1, 1]}
+  representation: {type: representation/parameterized/linear, memory: 64}
+  sampler: {type: sampler/greedy}
+)"));
+  const Configuration& actions = q->find("q/discretizer")->configuration();
+  ASSERT_EQ(actions.get<Vector>("min").size(), 1);
+  EXPECT_EQ(actions.get<Vector>("min")[0], -3);
 }
 
 TEST(ConfigSystem, GivenValueWinsOverTheProvidedOne) {

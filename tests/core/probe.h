@@ -27,6 +27,9 @@ class Probe : public Configurable {
     config->push_back(CRP::Obj("generator", "random_generator", "A random generator").optional());
     config->push_back(CRP::List("parts", "testing/probe", "Sub-probes").optional());
     config->push_back(
+        CRP::Obj("grid", "discretizer.observation", "Requested with the role 'observation'")
+            .optional());
+    config->push_back(
         CRP::Vec("limits", "vector.action_min", "Filled from the provided action_min", Vector())
             .system());
     config->push_back(
