@@ -60,7 +60,8 @@ std::string closest_type(const std::string& name, const std::vector<std::string>
   const std::string end = text::closest(name, ends);
   if (whole.empty() && end.empty()) return "";
   if (end.empty()) return whole;
-  const std::string& by_end = names[static_cast<size_t>(std::find(ends.begin(), ends.end(), end) - ends.begin())];
+  const auto at = std::find(ends.begin(), ends.end(), end) - ends.begin();
+  const std::string& by_end = names[static_cast<size_t>(at)];
   if (whole.empty()) return by_end;
   return text::edit_distance(name, whole) <= text::edit_distance(name, end) ? whole : by_end;
 }
@@ -98,7 +99,9 @@ const TypeInfo& Registry::resolve(const std::string& name, const std::string& ba
                       text::join(matches, ", ") + "; write the full name");
   }
   if (base.empty()) {
-    throw ConfigError("unknown type '" + name + "'", "", {}, type_hint(name, all_names()));
+    throw ConfigError(
+        "unknown type '" + name + "'; expected a registered type name (grlq lists them)", "", {},
+        type_hint(name, all_names()));
   }
   // Suggest a type of the expected kind first.
   std::vector<std::string> of_kind;

@@ -213,8 +213,8 @@ struct Loader {
                               path, key_loc);
           }
           if (key.empty() || key.find('/') != std::string::npos) {
-            throw ConfigError("invalid key '" + key + "': keys cannot be empty or contain '/'", path,
-                              key_loc);
+            throw ConfigError("invalid key '" + key + "': keys cannot be empty or contain '/'",
+                              path, key_loc);
           }
           auto child = convert(it->second, key, file, dir, child_path(key));
           if (!it->second.IsDefined() || it->second.IsNull()) child->loc = key_loc;
