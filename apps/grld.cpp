@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
           },
           "SEED"));
   app.add_flag("-v,--verbose", verbose, "More log output (repeatable)");
-  app.add_flag("-q,--quiet", quiet, "Print only errors and the final summary");
+  app.add_flag("-q,--quiet", quiet, "Print only warnings and errors (no episode lines, no plot)");
   app.add_flag("--dry-run", dry_run, "Build and validate the configuration, run nothing");
   app.add_flag("--print", print, "Print the resolved configuration as YAML");
   app.add_flag("--lenient", lenient, "Unknown parameters are warnings instead of errors");
