@@ -25,9 +25,16 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
+// grld started in a scratch directory, so that outputs of configurations with a relative
+// `output` do not land in the working directory of the tests.
+std::string grld_command() {
+  static const std::string dir = temp_dir("grld_cwd");
+  return "cd " + quoted(dir) + " && " + binary_path("grld");
+}
+
 // Runs grld with the given (already quoted) arguments.
 int grld(const std::string& args, std::string* output) {
-  return run_command(binary_path("grld") + " " + args, output);
+  return run_command(grld_command() + " " + args, output);
 }
 
 const std::string& reference_config() {
@@ -176,7 +183,7 @@ TEST(Grld, ProgressBarOnlyOnATerminal) {
   std::string out;
   if (run_command("script -qec true /dev/null", &out) != 0)
     GTEST_SKIP() << "no pseudo-terminal (script)";
-  const std::string run = binary_path("grld") + " " + reference_config() + " experiment/trials=33";
+  const std::string run = grld_command() + " " + reference_config() + " experiment/trials=33";
   ASSERT_EQ(run_command("script -qec " + quoted(run) + " /dev/null", &out), 0) << out;
   EXPECT_TRUE(contains(out, "\r\033[K")) << out;
   EXPECT_TRUE(contains(out, "] episode ")) << out;
