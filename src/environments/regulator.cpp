@@ -41,6 +41,26 @@ void RegulatorTask::request(const std::string& role, ConfigurationRequest* confi
   Task::request(role, config);
 }
 
+void RegulatorTask::request_defaults(ConfigurationRequest* config, const Vector& start,
+                                     const Vector& goal, const Vector& stddev, const Vector& q,
+                                     const Vector& r, double timeout) {
+  config->push_back(CRP::Vec("start", "Starting state", start));
+  config->push_back(CRP::Vec("goal", "Goal state", goal));
+  config->push_back(CRP::Vec("stddev", "Starting state standard deviation", stddev));
+  config->push_back(CRP::Vec("q", "Q (state cost) matrix diagonal", q));
+  config->push_back(CRP::Vec("r", "R (action cost) matrix diagonal", r));
+  config->push_back(CRP::Double("timeout", "Episode timeout", timeout).min(0));
+}
+
+void RegulatorTask::require_sizes(Eigen::Index n, Eigen::Index m, const std::string& system) const {
+  if (start_.size() != n || r_.size() != m) {
+    throw ConfigError("the " + system + " regulator needs a " + std::to_string(n) +
+                          "-element state and a " + std::to_string(m) + "-element r, found " +
+                          std::to_string(start_.size()) + " and " + std::to_string(r_.size()),
+                      path());
+  }
+}
+
 namespace {
 RegulatorTask::Cost parse_cost(const std::string& s) {
   if (s == "absolute") return RegulatorTask::Cost::kAbsolute;

@@ -3,15 +3,30 @@
 // it, give their own defaults in request() and their observation in observe().
 #pragma once
 
+#include <initializer_list>
+
 #include "grl/environments/environment.h"
 
 namespace grl {
+
+// A vector from a list of numbers: make_vector({1, 2, 3}).
+inline Vector make_vector(std::initializer_list<double> values) {
+  Vector v(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double x : values) v[i++] = x;
+  return v;
+}
 
 class RegulatorTask : public Task {
  public:
   enum class Cost { kQuadratic, kAbsolute, kSqrt };
 
   static void request(const std::string& role, ConfigurationRequest* config);
+  // Replaces the generic defaults with a concrete task's (environment facts 0.5, per-task
+  // defaults). Call after RegulatorTask::request.
+  static void request_defaults(ConfigurationRequest* config, const Vector& start,
+                               const Vector& goal, const Vector& stddev, const Vector& q,
+                               const Vector& r, double timeout);
   void configure(Configuration& config) override;
 
   void start(int test, Vector* state) override;
@@ -28,6 +43,8 @@ class RegulatorTask : public Task {
   int regulator_terminal(const Vector& state) const;
   // Observation and action bounds are published by the concrete task via provide().
   size_t dims() const { return static_cast<size_t>(start_.size()); }
+  // Throws ConfigError unless the state has `n` elements (without time) and r has `m`.
+  void require_sizes(Eigen::Index n, Eigen::Index m, const std::string& system) const;
 
   Vector start_, goal_, goal_action_, stddev_, q_, r_, min_, max_, state_scaling_, action_scaling_;
   double timeout_ = 10, smoothing_ = 0.01;
