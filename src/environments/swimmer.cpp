@@ -1,0 +1,208 @@
+// Coulom's multi-link swimmer in a viscous fluid (environment facts, section 11): dynamics/swimmer
+// and task/swimmer/reaching.
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "grl/core/component.h"
+#include "grl/environments/environment.h"
+#include "grl/environments/regulator.h"
+
+namespace grl {
+namespace {
+
+constexpr double kK1 = 7.5, kK2 = 0.3;  // normal and tangential viscous friction
+
+// State [x_cm, y_cm, theta_1..theta_d, vx_cm, vy_cm, thetad_1..thetad_d, t] (absolute angles);
+// actuation: d-1 joint torques. All segments have mass 1 and length 1.
+class SwimmerDynamics : public Dynamics {
+ public:
+  static void request(const std::string& role, ConfigurationRequest* config) {
+    config->push_back(CRP::Int("segments", "int.swimmer/segments", "Number of swimmer segments", 5).range(2, 20));
+  }
+
+  void configure(Configuration& config) override {
+    d_ = config.get<int>("segments");
+    const Eigen::Index d = d_;
+    masses_ = Vector::Ones(d);
+    lengths_ = Vector::Ones(d);
+    inertia_ = (masses_.array() * lengths_.array().square() / 12).matrix();
+    Matrix q = -Matrix::Identity(d, d), a = Matrix::Identity(d, d);
+    for (Eigen::Index i = 0; i + 1 < d; ++i) q(i, i + 1) = a(i, i + 1) = 1;
+    q.row(d - 1) = masses_.transpose();
+    a(d - 1, d - 1) = 0;
+    p_ = q.inverse() * a * lengths_.asDiagonal() / 2;
+    Matrix u = Matrix::Identity(d, d);
+    for (Eigen::Index i = 0; i + 1 < d; ++i) u(i + 1, i) = -1;
+    u_ = u.leftCols(d - 1);
+    g_ = p_.transpose() * masses_.asDiagonal() * p_;
+    total_mass_ = masses_.sum();
+    c_.resize(d); s_.resize(d); w_.resize(d); vx_.resize(d); vy_.resize(d); vn_.resize(d);
+    vt_.resize(d); tmp_.resize(d); rhs_.resize(d); acc_.resize(d);
+    e3_.resize(d, d);
+    ldlt_ = Eigen::LDLT<Matrix>(d);
+  }
+
+  int segments() const { return d_; }
+  const Matrix& p() const { return p_; }
+
+  void eval(const Vector& x, const Vector& u, Vector* xd) const override {
+    const Eigen::Index d = d_;
+    for (Eigen::Index i = 0; i < d; ++i) {
+      c_[i] = std::cos(x[2 + i]);
+      s_[i] = std::sin(x[2 + i]);
+      w_[i] = x[d + 4 + i];
+    }
+    const double vcx = x[d + 2], vcy = x[d + 3];
+    tmp_ = -(w_.array() * s_.array()).matrix();
+    vx_.noalias() = p_ * tmp_;
+    vx_.array() += vcx;
+    tmp_ = (w_.array() * c_.array()).matrix();
+    vy_.noalias() = p_ * tmp_;
+    vy_.array() += vcy;
+    vn_ = (-s_.array() * vx_.array() + c_.array() * vy_.array()).matrix();
+    vt_ = (c_.array() * vx_.array() + s_.array() * vy_.array()).matrix();
+    const double ax = -(kK1 * vn_.dot(-s_) + kK2 * vt_.dot(c_)) / total_mass_;
+    const double ay = -(kK1 * vn_.dot(c_) + kK2 * vt_.dot(s_)) / total_mass_;
+
+    // rhs = E1 + E2 + U u, with E1 = (X diag(w) + diag(w) Y) w, X = -[s]G[c] + [c]G[s],
+    // Y = -[c]G[s] + [s]G[c], and E3 = diag(I) + [s]G[s] + [c]G[c].
+    for (Eigen::Index i = 0; i < d; ++i) {
+      double e1 = 0, e2n = 0, e2t = 0;
+      for (Eigen::Index j = 0; j < d; ++j) {
+        const double gij = g_(i, j);
+        const double xij = -s_[i] * gij * c_[j] + c_[i] * gij * s_[j];
+        const double yij = -c_[i] * gij * s_[j] + s_[i] * gij * c_[j];
+        e1 += (xij * w_[j] + w_[i] * yij) * w_[j];
+        const double pji = p_(j, i);  // P transpose
+        e2n += (s_[i] * pji * s_[j] + c_[i] * pji * c_[j]) * lengths_[j] * vn_[j];
+        e2t += (-s_[i] * pji * c_[j] + c_[i] * pji * s_[j]) * lengths_[j] * vt_[j];
+        e3_(i, j) = s_[i] * gij * s_[j] + c_[i] * gij * c_[j];
+      }
+      e3_(i, i) += inertia_[i];
+      const double li = lengths_[i];
+      double torque = 0;
+      if (i < d - 1) torque += u[i];
+      if (i > 0) torque -= u[i - 1];
+      rhs_[i] = e1 - kK1 * e2n - kK1 * li * li * li * w_[i] / 12 - kK2 * e2t + torque;
+    }
+    ldlt_.compute(e3_);
+    acc_ = ldlt_.solve(rhs_);
+
+    (*xd)[0] = vcx;
+    (*xd)[1] = vcy;
+    for (Eigen::Index i = 0; i < d; ++i) (*xd)[2 + i] = w_[i];
+    (*xd)[d + 2] = ax;
+    (*xd)[d + 3] = ay;
+    for (Eigen::Index i = 0; i < d; ++i) (*xd)[d + 4 + i] = acc_[i];
+    (*xd)[2 * d + 4] = 1;
+  }
+
+ private:
+  int d_ = 5;
+  Vector masses_, lengths_, inertia_;
+  Matrix p_, u_, g_;
+  double total_mass_ = 5;
+  mutable Vector c_, s_, w_, vx_, vy_, vn_, vt_, tmp_, rhs_, acc_;
+  mutable Matrix e3_;
+  mutable Eigen::LDLT<Matrix> ldlt_;
+};
+
+GRL_REGISTER_TYPE(SwimmerDynamics, "dynamics/swimmer", "Coulom's swimmer dynamics");
+
+// Swim the nose to the origin. Observation: the target seen from the nose (nose frame), the
+// relative joint angles, the nose velocity (nose frame) and the absolute angular rates.
+class SwimmerReachingTask : public Task {
+ public:
+  static void request(const std::string& role, ConfigurationRequest* config) {
+    config->push_back(CRP::Double("timeout", "Episode timeout", 20).min(0));
+    config->push_back(CRP::Double("randomization", "Level of start state randomization", 0).range(0, 1));
+    config->push_back(CRP::Int("segments", "int.swimmer/segments", "Number of swimmer segments", 5).range(2, 20));
+    config->push_back(CRP::Double("cx", "Distance cost weight", 1).min(0));
+    config->push_back(CRP::Double("cu", "Action cost weight", 0.01).min(0));
+    config->push_back(CRP::Int("wrap_angles", "Wrap relative joint angles into [-pi, pi]", 1).range(0, 1));
+    Task::request(role, config);
+  }
+
+  void configure(Configuration& config) override {
+    timeout_ = config.get<double>("timeout");
+    randomization_ = config.get<double>("randomization");
+    d_ = config.get<int>("segments");
+    cx_ = config.get<double>("cx");
+    cu_ = config.get<double>("cu");
+    wrap_ = config.get<bool>("wrap_angles");
+    // The nose offset from the centre of mass: row 0 of (P - I/2) (see dynamics/swimmer).
+    const Eigen::Index d = d_;
+    Matrix q = -Matrix::Identity(d, d), a = Matrix::Identity(d, d);
+    for (Eigen::Index i = 0; i + 1 < d; ++i) q(i, i + 1) = a(i, i + 1) = 1;
+    q.row(d - 1) = Vector::Ones(d).transpose();
+    a(d - 1, d - 1) = 0;
+    const Matrix p = q.inverse() * a / 2;
+    nose_ = (p - Matrix::Identity(d, d) / 2).row(0).transpose();
+
+    Vector max = Vector::Constant(2 * d + 3, M_PI);
+    max[0] = max[1] = 20;
+    max[d + 1] = max[d + 2] = 20;
+    const double dmax = 40;
+    provide(config, -max, max, Vector::Constant(d - 1, -5), Vector::Constant(d - 1, 5),
+            -cx_ * dmax * dmax / std::sqrt(dmax * dmax + 1) - cu_ * 25 * (d - 1), 0);
+  }
+
+  void start(int test, Vector* state) override {
+    const Eigen::Index d = d_;
+    state->setZero(2 * d + 5);
+    const double rho = test ? 0.0 : randomization_;
+    for (Eigen::Index i = 0; i < state->size(); ++i) (*state)[i] = rng().uniform(-1, 1) * rho * M_PI;
+    (*state)[2] = 0;
+    for (Eigen::Index i = 0; i < d; ++i) (*state)[d + 4 + i] = 0;
+    (*state)[2 * d + 4] = 0;
+    const double psi = rho * rng().uniform(0, 2 * M_PI);
+    (*state)[0] = 15 * std::cos(psi);
+    (*state)[1] = 15 * std::sin(psi);
+  }
+
+  void observe(const Vector& s, Observation* obs, int* terminal) const override {
+    const Eigen::Index d = d_;
+    if (s.size() != 2 * d + 5) {
+      throw NumericError(path(), "expected a " + std::to_string(2 * d + 5) +
+                                     "-element state for " + std::to_string(d) +
+                                     " segments, found " + std::to_string(s.size()));
+    }
+    double nx = s[0], ny = s[1], nvx = s[d + 2], nvy = s[d + 3];
+    for (Eigen::Index j = 0; j < d; ++j) {
+      const double c = std::cos(s[2 + j]), sn = std::sin(s[2 + j]), w = s[d + 4 + j];
+      nx += nose_[j] * c;
+      ny += nose_[j] * sn;
+      nvx -= nose_[j] * w * sn;
+      nvy += nose_[j] * w * c;
+    }
+    const double c0 = std::cos(s[2]), s0 = std::sin(s[2]);
+    obs->v.resize(2 * d + 3);
+    obs->v[0] = c0 * (-nx) + s0 * (-ny);
+    obs->v[1] = -s0 * (-nx) + c0 * (-ny);
+    for (Eigen::Index i = 0; i + 1 < d; ++i) {
+      const double rel = s[3 + i] - s[2 + i];
+      obs->v[2 + i] = wrap_ ? wrap_centered(rel) : rel;
+    }
+    obs->v[d + 1] = c0 * nvx + s0 * nvy;
+    obs->v[d + 2] = -s0 * nvx + c0 * nvy;
+    for (Eigen::Index i = 0; i < d; ++i) obs->v[d + 3 + i] = s[d + 4 + i];
+    obs->absorbing = false;
+    *terminal = s[2 * d + 4] > timeout_ ? kTimeout : kContinue;
+  }
+
+  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+    const double d2 = next[0] * next[0] + next[1] * next[1];
+    *reward = -cx_ * d2 / std::sqrt(d2 + 1) - cu_ * a.squaredNorm();
+  }
+
+ private:
+  double timeout_ = 20, randomization_ = 0, cx_ = 1, cu_ = 0.01;
+  int d_ = 5;
+  bool wrap_ = true;
+  Vector nose_;
+};
+
+GRL_REGISTER_TYPE(SwimmerReachingTask, "task/swimmer/reaching", "Swimmer reaching task");
+
+}  // namespace
+}  // namespace grl
