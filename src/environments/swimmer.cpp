@@ -46,58 +46,87 @@ class SwimmerDynamics : public Dynamics {
   const Matrix& p() const { return p_; }
 
   void eval(const Vector& x, const Vector& u, Vector* xd) const override {
+    // Fixed-size kernels for the usual segment counts (no heap, unrolled loops).
+    switch (d_) {
+      case 3: return eval_fixed<3>(x, u, xd);
+      case 4: return eval_fixed<4>(x, u, xd);
+      case 5: return eval_fixed<5>(x, u, xd);
+      default: return eval_dynamic(x, u, xd);
+    }
+  }
+
+ private:
+  // The facts' equations; D = segment count (Eigen::Dynamic for any count).
+  template <int D, class Vec, class Mat, class Solver>
+  void kernel(const Vector& x, const Vector& u, Vector* xd, Vec& c, Vec& s, Vec& w, Vec& vx, Vec& vy,
+              Vec& vn, Vec& vt, Vec& tmp, Vec& rhs, Vec& acc, Mat& e3, Solver& solver) const {
     const Eigen::Index d = d_;
+    using MapM = Eigen::Map<const Eigen::Matrix<double, D, D>>;
+    const MapM p(p_.data(), d, d), g(g_.data(), d, d);
     for (Eigen::Index i = 0; i < d; ++i) {
-      c_[i] = std::cos(x[2 + i]);
-      s_[i] = std::sin(x[2 + i]);
-      w_[i] = x[d + 4 + i];
+      c[i] = std::cos(x[2 + i]);
+      s[i] = std::sin(x[2 + i]);
+      w[i] = x[d + 4 + i];
     }
     const double vcx = x[d + 2], vcy = x[d + 3];
-    tmp_ = -(w_.array() * s_.array()).matrix();
-    vx_.noalias() = p_ * tmp_;
-    vx_.array() += vcx;
-    tmp_ = (w_.array() * c_.array()).matrix();
-    vy_.noalias() = p_ * tmp_;
-    vy_.array() += vcy;
-    vn_ = (-s_.array() * vx_.array() + c_.array() * vy_.array()).matrix();
-    vt_ = (c_.array() * vx_.array() + s_.array() * vy_.array()).matrix();
-    const double ax = -(kK1 * vn_.dot(-s_) + kK2 * vt_.dot(c_)) / total_mass_;
-    const double ay = -(kK1 * vn_.dot(c_) + kK2 * vt_.dot(s_)) / total_mass_;
+    tmp = -(w.array() * s.array()).matrix();
+    vx.noalias() = p * tmp;
+    vx.array() += vcx;
+    tmp = (w.array() * c.array()).matrix();
+    vy.noalias() = p * tmp;
+    vy.array() += vcy;
+    vn = (-s.array() * vx.array() + c.array() * vy.array()).matrix();
+    vt = (c.array() * vx.array() + s.array() * vy.array()).matrix();
+    const double ax = -(kK1 * vn.dot(-s) + kK2 * vt.dot(c)) / total_mass_;
+    const double ay = -(kK1 * vn.dot(c) + kK2 * vt.dot(s)) / total_mass_;
 
     // rhs = E1 + E2 + U u, with E1 = (X diag(w) + diag(w) Y) w, X = -[s]G[c] + [c]G[s],
     // Y = -[c]G[s] + [s]G[c], and E3 = diag(I) + [s]G[s] + [c]G[c].
     for (Eigen::Index i = 0; i < d; ++i) {
       double e1 = 0, e2n = 0, e2t = 0;
       for (Eigen::Index j = 0; j < d; ++j) {
-        const double gij = g_(i, j);
-        const double xij = -s_[i] * gij * c_[j] + c_[i] * gij * s_[j];
-        const double yij = -c_[i] * gij * s_[j] + s_[i] * gij * c_[j];
-        e1 += (xij * w_[j] + w_[i] * yij) * w_[j];
-        const double pji = p_(j, i);  // P transpose
-        e2n += (s_[i] * pji * s_[j] + c_[i] * pji * c_[j]) * lengths_[j] * vn_[j];
-        e2t += (-s_[i] * pji * c_[j] + c_[i] * pji * s_[j]) * lengths_[j] * vt_[j];
-        e3_(i, j) = s_[i] * gij * s_[j] + c_[i] * gij * c_[j];
+        const double gij = g(i, j);
+        const double xij = -s[i] * gij * c[j] + c[i] * gij * s[j];
+        const double yij = -c[i] * gij * s[j] + s[i] * gij * c[j];
+        e1 += (xij * w[j] + w[i] * yij) * w[j];
+        const double pji = p(j, i);  // P transpose
+        e2n += (s[i] * pji * s[j] + c[i] * pji * c[j]) * lengths_[j] * vn[j];
+        e2t += (-s[i] * pji * c[j] + c[i] * pji * s[j]) * lengths_[j] * vt[j];
+        e3(i, j) = s[i] * gij * s[j] + c[i] * gij * c[j];
       }
-      e3_(i, i) += inertia_[i];
+      e3(i, i) += inertia_[i];
       const double li = lengths_[i];
       double torque = 0;
       if (i < d - 1) torque += u[i];
       if (i > 0) torque -= u[i - 1];
-      rhs_[i] = e1 - kK1 * e2n - kK1 * li * li * li * w_[i] / 12 - kK2 * e2t + torque;
+      rhs[i] = e1 - kK1 * e2n - kK1 * li * li * li * w[i] / 12 - kK2 * e2t + torque;
     }
-    ldlt_.compute(e3_);
-    acc_ = ldlt_.solve(rhs_);
+    solver.compute(e3);
+    acc = solver.solve(rhs);
 
     (*xd)[0] = vcx;
     (*xd)[1] = vcy;
-    for (Eigen::Index i = 0; i < d; ++i) (*xd)[2 + i] = w_[i];
+    for (Eigen::Index i = 0; i < d; ++i) (*xd)[2 + i] = w[i];
     (*xd)[d + 2] = ax;
     (*xd)[d + 3] = ay;
-    for (Eigen::Index i = 0; i < d; ++i) (*xd)[d + 4 + i] = acc_[i];
+    for (Eigen::Index i = 0; i < d; ++i) (*xd)[d + 4 + i] = acc[i];
     (*xd)[2 * d + 4] = 1;
   }
 
- private:
+  template <int D>
+  void eval_fixed(const Vector& x, const Vector& u, Vector* xd) const {
+    using V = Eigen::Matrix<double, D, 1>;
+    using M = Eigen::Matrix<double, D, D>;
+    V c, s, w, vx, vy, vn, vt, tmp, rhs, acc;
+    M e3;
+    Eigen::LDLT<M> solver;
+    kernel<D>(x, u, xd, c, s, w, vx, vy, vn, vt, tmp, rhs, acc, e3, solver);
+  }
+
+  void eval_dynamic(const Vector& x, const Vector& u, Vector* xd) const {
+    kernel<Eigen::Dynamic>(x, u, xd, c_, s_, w_, vx_, vy_, vn_, vt_, tmp_, rhs_, acc_, e3_, ldlt_);
+  }
+
   int d_ = 5;
   Vector masses_, lengths_, inertia_;
   Matrix p_, u_, g_;

@@ -51,7 +51,7 @@ std::string yaml(int d, const std::string& task_extra = "") {
 }
 
 TEST(SwimmerDynamics, DerivativeMatchesTheMatrixFormulas) {
-  for (int d : {3, 4, 5}) {
+  for (int d : {3, 4, 5, 6}) {  // 3-5 use fixed-size kernels, 6 the dynamic one
     auto tree = build(yaml(d));
     const auto* dyn = tree->get<Dynamics>("environment/model/dynamics");
     Vector x(2 * d + 5), u(d - 1);
