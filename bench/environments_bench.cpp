@@ -39,8 +39,11 @@ void component(benchmark::State& state, const std::string& yaml, const Vector& a
 std::string modeled(const std::string& dynamics, const std::string& task, double step = 0.05,
                     const std::string& extra = "") {
   return "environment:\n  type: environment/modeled\n  model:\n    type: model/dynamical\n"
-         "    control_step: " + std::to_string(step) + "\n    integration_steps: 5\n    dynamics:\n"
-         "      type: " + dynamics + "\n" + extra + "  task:\n    type: " + task + "\n";
+         "    control_step: " +
+         std::to_string(step) +
+         "\n    integration_steps: 5\n    dynamics:\n"
+         "      type: " +
+         dynamics + "\n" + extra + "  task:\n    type: " + task + "\n";
 }
 
 Vector vec(std::initializer_list<double> v) {
@@ -114,15 +117,22 @@ void BM_CartPole_Component(benchmark::State& s) {
 }
 void BM_CartPole_Bare(benchmark::State& st) {
   const double* u = action({1});
-  bare<5>(st, [](std::array<double, 5>* x) { *x = {0, M_PI, 0, 0, 0}; },
-          [u](std::array<double, 5>* x, double* r) {
-            for (int i = 0; i < 5; ++i)
-              rk4<5>(x, 0.01, [u](const std::array<double, 5>& s, std::array<double, 5>* d) { cart_pole_deriv(s, d, u[0]); });
-            const double a = upright((*x)[1]);
-            const bool failed = std::fabs((*x)[0]) > 2.4;
-            *r = -2 * (*x)[0] * (*x)[0] - 0.1 * (*x)[2] * (*x)[2] - a * a - 0.1 * (*x)[3] * (*x)[3] - (failed ? 10000 : 0);
-            return failed || (*x)[4] > 9.99;
+  bare<5>(
+      st,
+      [](std::array<double, 5>* x) {
+        *x = {0, M_PI, 0, 0, 0};
+      },
+      [u](std::array<double, 5>* x, double* r) {
+        for (int i = 0; i < 5; ++i)
+          rk4<5>(x, 0.01, [u](const std::array<double, 5>& s, std::array<double, 5>* d) {
+            cart_pole_deriv(s, d, u[0]);
           });
+        const double a = upright((*x)[1]);
+        const bool failed = std::fabs((*x)[0]) > 2.4;
+        *r = -2 * (*x)[0] * (*x)[0] - 0.1 * (*x)[2] * (*x)[2] - a * a - 0.1 * (*x)[3] * (*x)[3] -
+             (failed ? 10000 : 0);
+        return failed || (*x)[4] > 9.99;
+      });
 }
 
 // Cart-double-pole balancing.
@@ -132,27 +142,30 @@ void BM_CartDoublePole_Component(benchmark::State& s) {
 void BM_CartDoublePole_Bare(benchmark::State& st) {
   const double m = 0.5, m1 = 0.5, m2 = 0.5, l1 = 0.3, l2 = 0.3, L1 = 0.6, L2 = 0.6, g = 9.82;
   const double J1 = m1 * L1 * L1 / 3, J2 = m2 * L2 * L2 / 3;
-  const double h1 = m + m1 + m2, h2 = m1 * l1 + m2 * L1, h3 = m2 * l2, h4 = m1 * l1 * l1 + m2 * L1 * L1 + J1,
-               h5 = m2 * l2 * L1, h6 = m2 * l2 * l2 + J2, h7 = (m1 * l1 + m2 * L1) * g, h8 = m2 * l2 * g;
+  const double h1 = m + m1 + m2, h2 = m1 * l1 + m2 * L1, h3 = m2 * l2,
+               h4 = m1 * l1 * l1 + m2 * L1 * L1 + J1, h5 = m2 * l2 * L1, h6 = m2 * l2 * l2 + J2,
+               h7 = (m1 * l1 + m2 * L1) * g, h8 = m2 * l2 * g;
   const double* u = action({0});
   auto f = [=](const std::array<double, 7>& s, std::array<double, 7>* d) {
     const double c1 = std::cos(s[1]), s1 = std::sin(s[1]), c2 = std::cos(s[2]), s2 = std::sin(s[2]);
     const double c12 = std::cos(s[1] - s[2]), s12 = std::sin(s[1] - s[2]);
     Eigen::Matrix3d M;
     M << h1, h2 * c1, h3 * c2, h2 * c1, h4, h5 * c12, h3 * c2, h5 * c12, h6;
-    const Eigen::Vector3d rhs(u[0] + h2 * s1 * s[4] * s[4] + h3 * s2 * s[5] * s[5], -h5 * s12 * s[5] * s[5] + h7 * s1,
-                              h5 * s12 * s[4] * s[4] + h8 * s2);
+    const Eigen::Vector3d rhs(u[0] + h2 * s1 * s[4] * s[4] + h3 * s2 * s[5] * s[5],
+                              -h5 * s12 * s[5] * s[5] + h7 * s1, h5 * s12 * s[4] * s[4] + h8 * s2);
     const Eigen::Vector3d a = M.ldlt().solve(rhs);
     *d = {s[3], s[4], s[5], a[0], a[1], a[2], 1};
   };
-  bare<7>(st, [](std::array<double, 7>* x) { *x = {0, 0.003, 0, 0, 0, 0, 0}; },
-          [&](std::array<double, 7>* x, double* r) {
-            const std::array<double, 7> prev = *x;
-            for (int i = 0; i < 5; ++i) rk4<7>(x, 0.01, f);
-            const bool failed = std::fabs((*x)[0]) > 2.4 || std::fabs((*x)[1]) > 0.7 || std::fabs((*x)[2]) > 0.7;
-            *r = failed ? 0 : 6.2 - std::fabs(prev[0]) - std::fabs(prev[1]) - std::fabs(prev[2]);
-            return failed || (*x)[6] > 9.99;
-          });
+  bare<7>(
+      st, [](std::array<double, 7>* x) { *x = {0, 0.003, 0, 0, 0, 0, 0}; },
+      [&](std::array<double, 7>* x, double* r) {
+        const std::array<double, 7> prev = *x;
+        for (int i = 0; i < 5; ++i) rk4<7>(x, 0.01, f);
+        const bool failed =
+            std::fabs((*x)[0]) > 2.4 || std::fabs((*x)[1]) > 0.7 || std::fabs((*x)[2]) > 0.7;
+        *r = failed ? 0 : 6.2 - std::fabs(prev[0]) - std::fabs(prev[1]) - std::fabs(prev[2]);
+        return failed || (*x)[6] > 9.99;
+      });
 }
 
 // Acrobot balancing.
@@ -164,7 +177,8 @@ void BM_Acrobot_Bare(benchmark::State& st) {
   auto f = [u](const std::array<double, 5>& s, std::array<double, 5>* d) {
     const double t1 = s[0], t2 = s[1], w1 = s[2], w2 = s[3], s2 = std::sin(t2), c2 = std::cos(t2);
     const double phi2 = 0.5 * 9.8 * std::cos(t1 + t2 - M_PI / 2);
-    const double phi1 = -0.5 * w2 * w2 * s2 - 2 * 0.5 * w2 * w1 * s2 + 1.5 * 9.8 * std::cos(t1 - M_PI / 2) + phi2;
+    const double phi1 =
+        -0.5 * w2 * w2 * s2 - 2 * 0.5 * w2 * w1 * s2 + 1.5 * 9.8 * std::cos(t1 - M_PI / 2) + phi2;
     const double d2 = (0.25 + 0.5 * c2) + 1, d1 = 0.25 + (1 + 0.25 + c2) + 2;
     double a2 = (u[0] + d2 / d1 * phi1 - 0.5 * w1 * w1 * s2 - phi2) / (0.25 + 1 - d2 * d2 / d1);
     double a1 = -(d2 * a2 + phi1) / d1;
@@ -174,14 +188,18 @@ void BM_Acrobot_Bare(benchmark::State& st) {
     if (w2 < -9 * M_PI) a2 = std::max(a2, 0.0);
     *d = {w1, w2, a1, a2, 1};
   };
-  bare<5>(st, [](std::array<double, 5>* x) { *x = {M_PI + 0.002, 0.001, 0, 0, 0}; },
-          [&](std::array<double, 5>* x, double* r) {
-            for (int i = 0; i < 5; ++i) rk4<5>(x, 0.01, f);
-            const double d12 = 12 * M_PI / 180;
-            const bool failed = std::fabs((*x)[0] - M_PI) > d12 || std::fabs((*x)[1]) > d12;
-            *r = failed ? 0 : 1;
-            return failed || (*x)[4] > 20;
-          });
+  bare<5>(
+      st,
+      [](std::array<double, 5>* x) {
+        *x = {M_PI + 0.002, 0.001, 0, 0, 0};
+      },
+      [&](std::array<double, 5>* x, double* r) {
+        for (int i = 0; i < 5; ++i) rk4<5>(x, 0.01, f);
+        const double d12 = 12 * M_PI / 180;
+        const bool failed = std::fabs((*x)[0] - M_PI) > d12 || std::fabs((*x)[1]) > d12;
+        *r = failed ? 0 : 1;
+        return failed || (*x)[4] > 20;
+      });
 }
 
 // Two-link manipulator balancing.
@@ -202,13 +220,17 @@ void BM_Tlm_Bare(benchmark::State& st) {
     if ((w2 > 2 * M_PI && a2 > 0) || (w2 < -2 * M_PI && a2 < 0)) a2 = 0;
     *d = {w1, w2, a1, a2, 1};
   };
-  bare<5>(st, [](std::array<double, 5>* x) { *x = {1, 2, 0, 0, 0}; },
-          [&](std::array<double, 5>* x, double* r) {
-            for (int i = 0; i < 5; ++i) rk4<5>(x, 0.01, f);
-            const double a1 = upright((*x)[0]), a2 = upright((*x)[1]);
-            *r = -a1 * a1 - 0.05 * (*x)[2] * (*x)[2] - a2 * a2 - 0.05 * (*x)[3] * (*x)[3];
-            return (*x)[4] > 3;
-          });
+  bare<5>(
+      st,
+      [](std::array<double, 5>* x) {
+        *x = {1, 2, 0, 0, 0};
+      },
+      [&](std::array<double, 5>* x, double* r) {
+        for (int i = 0; i < 5; ++i) rk4<5>(x, 0.01, f);
+        const double a1 = upright((*x)[0]), a2 = upright((*x)[1]);
+        *r = -a1 * a1 - 0.05 * (*x)[2] * (*x)[2] - a2 * a2 - 0.05 * (*x)[3] * (*x)[3];
+        return (*x)[4] > 3;
+      });
 }
 
 // Flyer2D regulator.
@@ -219,25 +241,42 @@ void BM_Flyer2d_Bare(benchmark::State& st) {
   const double* u = action({-0.0095, -0.0095});
   auto f = [u](const std::array<double, 7>& s, std::array<double, 7>* d) {
     const double T = 1 + u[0] + u[1], I = 0.1 * 4 * 0.01 / 12;
-    double xr = s[3], yr = s[4], xa = -T * std::sin(s[2]) / 0.1, ya = T * std::cos(s[2]) / 0.1 - 9.81;
-    if (s[0] > 1 && xr > 0) { xr = 0; if (xa > 0) xa = 0; } else if (s[0] < -1 && xr < 0) { xr = 0; if (xa < 0) xa = 0; }
-    if (s[1] > 1 && yr > 0) { yr = 0; if (ya > 0) ya = 0; } else if (s[1] < -1 && yr < 0) { yr = 0; if (ya < 0) ya = 0; }
+    double xr = s[3], yr = s[4], xa = -T * std::sin(s[2]) / 0.1,
+           ya = T * std::cos(s[2]) / 0.1 - 9.81;
+    if (s[0] > 1 && xr > 0) {
+      xr = 0;
+      if (xa > 0) xa = 0;
+    } else if (s[0] < -1 && xr < 0) {
+      xr = 0;
+      if (xa < 0) xa = 0;
+    }
+    if (s[1] > 1 && yr > 0) {
+      yr = 0;
+      if (ya > 0) ya = 0;
+    } else if (s[1] < -1 && yr < 0) {
+      yr = 0;
+      if (ya < 0) ya = 0;
+    }
     *d = {xr, yr, s[5], xa, ya, (u[1] - u[0]) * 0.1 / I, 1};
   };
-  bare<7>(st, [](std::array<double, 7>* x) { *x = {0.05, -0.05, 0.02, 0, 0, 0, 0}; },
-          [&](std::array<double, 7>* x, double* r) {
-            const std::array<double, 7> prev = *x;
-            for (int i = 0; i < 5; ++i) rk4<7>(x, 0.01, f);
-            const double th = std::fmod(prev[2], M_PI);
-            *r = -0.5 * (prev[0] * prev[0] + prev[1] * prev[1] + th * th) - 0.005 * (u[0] * u[0] + u[1] * u[1]);
-            return (*x)[6] > 2.99 || std::fabs((*x)[0]) >= 1 || std::fabs((*x)[1]) >= 1;
-          });
+  bare<7>(
+      st, [](std::array<double, 7>* x) { *x = {0.05, -0.05, 0.02, 0, 0, 0, 0}; },
+      [&](std::array<double, 7>* x, double* r) {
+        const std::array<double, 7> prev = *x;
+        for (int i = 0; i < 5; ++i) rk4<7>(x, 0.01, f);
+        const double th = std::fmod(prev[2], M_PI);
+        *r = -0.5 * (prev[0] * prev[0] + prev[1] * prev[1] + th * th) -
+             0.005 * (u[0] * u[0] + u[1] * u[1]);
+        return (*x)[6] > 2.99 || std::fabs((*x)[0]) >= 1 || std::fabs((*x)[1]) >= 1;
+      });
 }
 
 // Mountain world regulator.
 const char* kMap = "map:\n  type: mapping/puddle\n  seed: 3\n  smoothing: 0.08\n  steepness: 2\n";
 void BM_Mountain_Component(benchmark::State& s) {
-  component(s, std::string(kMap) + modeled("dynamics/mountain", "task/mountain/regulator", 0.05, "      map: map\n"),
+  component(s,
+            std::string(kMap) +
+                modeled("dynamics/mountain", "task/mountain/regulator", 0.05, "      map: map\n"),
             vec({0.5, 0.5}));
 }
 void BM_Mountain_Bare(benchmark::State& st) {
@@ -258,21 +297,28 @@ void BM_Mountain_Bare(benchmark::State& st) {
     if (y > 1) ya -= 1000 * (y - 1);
     *d = {s[2], s[3], xa, ya, 1};
   };
-  bare<5>(st, [](std::array<double, 5>* x) { *x = {0.1, 0.1, 0, 0, 0}; },
-          [&](std::array<double, 5>* x, double* r) {
-            const std::array<double, 5> prev = *x;
-            for (int i = 0; i < 5; ++i) rk4<5>(x, 0.01, f);
-            *r = -0.5 * ((prev[0] - 0.9) * (prev[0] - 0.9) + (prev[1] - 0.9) * (prev[1] - 0.9)) -
-                 0.005 * (u[0] * u[0] + u[1] * u[1]);
-            return (*x)[4] > 20;
-          });
+  bare<5>(
+      st,
+      [](std::array<double, 5>* x) {
+        *x = {0.1, 0.1, 0, 0, 0};
+      },
+      [&](std::array<double, 5>* x, double* r) {
+        const std::array<double, 5> prev = *x;
+        for (int i = 0; i < 5; ++i) rk4<5>(x, 0.01, f);
+        *r = -0.5 * ((prev[0] - 0.9) * (prev[0] - 0.9) + (prev[1] - 0.9) * (prev[1] - 0.9)) -
+             0.005 * (u[0] * u[0] + u[1] * u[1]);
+        return (*x)[4] > 20;
+      });
 }
 
 // Puddle world regulator.
 void BM_Puddle_Component(benchmark::State& s) {
-  component(s, std::string(kMap) + "environment:\n  type: environment/modeled\n  model:\n    type: model/puddle\n"
-                                   "    map: map\n    drag: 0.5\n  task:\n    type: task/puddle/regulator\n    map: map\n",
-            vec({0.5, 0.5}));
+  component(
+      s,
+      std::string(kMap) +
+          "environment:\n  type: environment/modeled\n  model:\n    type: model/puddle\n"
+          "    map: map\n    drag: 0.5\n  task:\n    type: task/puddle/regulator\n    map: map\n",
+      vec({0.5, 0.5}));
 }
 void BM_Puddle_Bare(benchmark::State& st) {
   ConfigTree tree;
@@ -280,100 +326,129 @@ void BM_Puddle_Bare(benchmark::State& st) {
   tree.instantiate();
   const PuddleMap* map = tree.get<PuddleMap>("map");
   const double* u = action({0.5, 0.5});
-  bare<5>(st, [](std::array<double, 5>* x) { *x = {0.1, 0.1, 0, 0, 0}; },
-          [&](std::array<double, 5>* x, double* r) {
-            auto& s = *x;
-            const double depth = map->height(s[0], s[1]);
-            const double rho = std::pow(0.5 + 0.5 * depth, 0.2);
-            *r = -0.5 * ((s[0] - 0.9) * (s[0] - 0.9) + (s[1] - 0.9) * (s[1] - 0.9)) -
-                 0.005 * (u[0] * u[0] + u[1] * u[1]) - depth;
-            for (int i = 0; i < 5; ++i) {
-              s[0] += 0.01 * s[2];
-              s[1] += 0.01 * s[3];
-              s[2] = (s[2] + 0.01 * u[0]) * rho;
-              s[3] = (s[3] + 0.01 * u[1]) * rho;
-              s[4] += 0.01;
-              for (int d = 0; d < 2; ++d)
-                if ((s[d] < 0 && s[d + 2] < 0) || (s[d] > 1 && s[d + 2] > 0)) s[d + 2] *= -0.5;
-            }
-            return s[4] > 20;
-          });
+  bare<5>(
+      st,
+      [](std::array<double, 5>* x) {
+        *x = {0.1, 0.1, 0, 0, 0};
+      },
+      [&](std::array<double, 5>* x, double* r) {
+        auto& s = *x;
+        const double depth = map->height(s[0], s[1]);
+        const double rho = std::pow(0.5 + 0.5 * depth, 0.2);
+        *r = -0.5 * ((s[0] - 0.9) * (s[0] - 0.9) + (s[1] - 0.9) * (s[1] - 0.9)) -
+             0.005 * (u[0] * u[0] + u[1] * u[1]) - depth;
+        for (int i = 0; i < 5; ++i) {
+          s[0] += 0.01 * s[2];
+          s[1] += 0.01 * s[3];
+          s[2] = (s[2] + 0.01 * u[0]) * rho;
+          s[3] = (s[3] + 0.01 * u[1]) * rho;
+          s[4] += 0.01;
+          for (int d = 0; d < 2; ++d)
+            if ((s[d] < 0 && s[d + 2] < 0) || (s[d] > 1 && s[d + 2] > 0)) s[d + 2] *= -0.5;
+        }
+        return s[4] > 20;
+      });
 }
 
 // Windy gridworld.
 void BM_Windy_Component(benchmark::State& s) {
-  component(s, "environment:\n  type: environment/modeled\n  model:\n    type: model/windy\n"
-               "  task:\n    type: task/windy/movement\n", vec({2}));
+  component(s,
+            "environment:\n  type: environment/modeled\n  model:\n    type: model/windy\n"
+            "  task:\n    type: task/windy/movement\n",
+            vec({2}));
 }
 void BM_Windy_Bare(benchmark::State& st) {
   static const int wind[10] = {0, 0, 0, 1, 1, 1, 2, 2, 1, 0};
   const double* u = action({2});
-  bare<3>(st, [](std::array<double, 3>* x) { *x = {0, 3, 0}; },
-          [u](std::array<double, 3>* x, double* r) {
-            int X = static_cast<int>((*x)[0]), Y = static_cast<int>((*x)[1]);
-            const int w = wind[X];
-            switch (static_cast<int>(u[0])) {
-              case 0: ++Y; break;
-              case 1: --Y; break;
-              case 2: ++X; break;
-              default: --X;
-            }
-            Y += w;
-            (*x)[0] = std::clamp(X, 0, 9);
-            (*x)[1] = std::clamp(Y, 0, 6);
-            *r = -1;
-            return false;  // the constant "right" action never reaches the goal (nor does the component)
-          });
+  bare<3>(
+      st,
+      [](std::array<double, 3>* x) {
+        *x = {0, 3, 0};
+      },
+      [u](std::array<double, 3>* x, double* r) {
+        int X = static_cast<int>((*x)[0]), Y = static_cast<int>((*x)[1]);
+        const int w = wind[X];
+        switch (static_cast<int>(u[0])) {
+          case 0:
+            ++Y;
+            break;
+          case 1:
+            --Y;
+            break;
+          case 2:
+            ++X;
+            break;
+          default:
+            --X;
+        }
+        Y += w;
+        (*x)[0] = std::clamp(X, 0, 9);
+        (*x)[1] = std::clamp(Y, 0, 6);
+        *r = -1;
+        return false;  // the constant "right" action never reaches the goal (nor does the
+                       // component)
+      });
 }
 
 // Pinball movement.
 void BM_Pinball_Component(benchmark::State& s) {
-  component(s, "environment:\n  type: environment/modeled\n  model:\n    type: model/pinball\n"
-               "  task:\n    type: task/pinball/movement\n", vec({0.5, 1}));
+  component(s,
+            "environment:\n  type: environment/modeled\n  model:\n    type: model/pinball\n"
+            "  task:\n    type: task/pinball/movement\n",
+            vec({0.5, 1}));
 }
 void BM_Pinball_Bare(benchmark::State& st) {
-  struct P { double x, y; };
+  struct P {
+    double x, y;
+  };
   static const P polys[3][4] = {{{0, 0}, {0, 1}, {1, 1}, {1, 0}},
                                 {{0.2, 0}, {0.4, 0}, {0.4, 0.8}, {0.2, 0.8}},
                                 {{0.6, 0.2}, {0.8, 0.2}, {0.8, 1.0}, {0.6, 1.0}}};
   const double* u = action({0.5, 1});
-  bare<5>(st, [](std::array<double, 5>* x) { *x = {0.1, 0.1, 0, 0, 0}; },
-          [u](std::array<double, 5>* x, double* r) {
-            auto& s = *x;
-            for (int i = 0; i < 5; ++i) {
-              s[0] += s[2] * 0.01;
-              s[1] += s[3] * 0.01;
-              s[2] += u[0] * 0.01;
-              s[3] += u[1] * 0.01;
-              for (const auto& poly : polys) {
-                const double px = s[0], py = s[1];
-                for (int k = 0; k < 4; ++k) {
-                  const P& a = poly[(k + 3) % 4];
-                  const P& b = poly[k];
-                  const double lx = b.x - a.x, ly = b.y - a.y, l2 = lx * lx + ly * ly;
-                  const double ex = (px - a.x) * lx, ey = (py - a.y) * ly;
-                  const double t = std::sqrt(ex * ex + ey * ey) / l2;
-                  const double dx = t > 1 ? px - b.x : px - (a.x + t * lx), dy = t > 1 ? py - b.y : py - (a.y + t * ly);
-                  if (std::sqrt(dx * dx + dy * dy) < 0.01 && ly * s[2] - lx * s[3] < 0) {
-                    const double phi = 2 * std::atan2(-lx, ly) - std::atan2(s[3], s[2]) + M_PI;
-                    const double v = 0.5 * std::sqrt(s[2] * s[2] + s[3] * s[3]);
-                    s[2] = v * std::cos(phi);
-                    s[3] = v * std::sin(phi);
-                  }
-                }
+  bare<5>(
+      st,
+      [](std::array<double, 5>* x) {
+        *x = {0.1, 0.1, 0, 0, 0};
+      },
+      [u](std::array<double, 5>* x, double* r) {
+        auto& s = *x;
+        for (int i = 0; i < 5; ++i) {
+          s[0] += s[2] * 0.01;
+          s[1] += s[3] * 0.01;
+          s[2] += u[0] * 0.01;
+          s[3] += u[1] * 0.01;
+          for (const auto& poly : polys) {
+            const double px = s[0], py = s[1];
+            for (int k = 0; k < 4; ++k) {
+              const P& a = poly[(k + 3) % 4];
+              const P& b = poly[k];
+              const double lx = b.x - a.x, ly = b.y - a.y, l2 = lx * lx + ly * ly;
+              const double ex = (px - a.x) * lx, ey = (py - a.y) * ly;
+              const double t = std::sqrt(ex * ex + ey * ey) / l2;
+              const double dx = t > 1 ? px - b.x : px - (a.x + t * lx),
+                           dy = t > 1 ? py - b.y : py - (a.y + t * ly);
+              if (std::sqrt(dx * dx + dy * dy) < 0.01 && ly * s[2] - lx * s[3] < 0) {
+                const double phi = 2 * std::atan2(-lx, ly) - std::atan2(s[3], s[2]) + M_PI;
+                const double v = 0.5 * std::sqrt(s[2] * s[2] + s[3] * s[3]);
+                s[2] = v * std::cos(phi);
+                s[3] = v * std::sin(phi);
               }
             }
-            s[4] += 0.05;
-            const bool goal = std::fabs(s[0] - 0.9) < 0.05 && std::fabs(s[1] - 0.9) < 0.05;
-            *r = goal ? 100 : -1;
-            return goal || s[4] > 10;
-          });
+          }
+        }
+        s[4] += 0.05;
+        const bool goal = std::fabs(s[0] - 0.9) < 0.05 && std::fabs(s[1] - 0.9) < 0.05;
+        *r = goal ? 100 : -1;
+        return goal || s[4] > 10;
+      });
 }
 
 // Compass walker on its passive gait, with the same heel-strike search.
 void BM_CompassWalker_Component(benchmark::State& s) {
-  component(s, "environment:\n  type: environment/modeled\n  model:\n    type: model/compass_walker\n"
-               "  task:\n    type: task/compass_walker/walk\n", vec({0}));
+  component(s,
+            "environment:\n  type: environment/modeled\n  model:\n    type: model/compass_walker\n"
+            "  task:\n    type: task/compass_walker/walk\n",
+            vec({0}));
 }
 void BM_CompassWalker_Bare(benchmark::State& st) {
   using W = std::array<double, 4>;
@@ -385,47 +460,58 @@ void BM_CompassWalker_Bare(benchmark::State& st) {
   };
   auto foot = [](const W& w) { return std::cos(w[0]) - std::cos(w[0] - w[1]); };
   // State: theta, phi, thetad, phid, changed, foot_x, t (time in microseconds kept as double).
-  bare<7>(st, [](std::array<double, 7>* x) { *x = {0.1534, 0.3068, -0.1561, -0.0073, 0, 0, 0}; },
-          [&](std::array<double, 7>* x, double* r) {
-            W w = {(*x)[0], (*x)[1], (*x)[2], (*x)[3]};
-            bool changed = false;
-            for (int i = 0; i < 20; ++i) {
-              const W before = w;
-              rk4<4>(&w, 0.01, f);
-              double y0 = foot(before), y1 = foot(w);
-              if (y0 >= 0 && y1 < 0 && std::signbit(before[1]) == std::signbit(w[1]) && w[2] < 0 && w[1] < 0) {
-                W lo = before, trial = before;
-                double t0 = 0, t1 = 0.01, tt = 0;
-                for (int it = 0; it < 10; ++it) {
-                  const double dt = (t1 - t0) * y0 / (y0 - y1);
-                  trial = lo;
-                  rk4<4>(&trial, dt, f);
-                  tt = t0 + dt;
-                  const double y = foot(trial);
-                  if (std::fabs(y) < 1e-11) break;
-                  if (y > 0) { lo = trial; t0 = tt; y0 = y; } else { t1 = tt; y1 = y; }
-                }
-                const double c2 = std::cos(2 * trial[0]);
-                (*x)[5] += std::sin(trial[0] - trial[1]) - std::sin(trial[0]);
-                w = {-trial[0], -2 * trial[0], trial[2] * c2, trial[2] * c2 * (1 - c2)};
-                if (0.01 - tt > 0) rk4<4>(&w, 0.01 - tt, f);
-                changed = true;
+  bare<7>(
+      st, [](std::array<double, 7>* x) { *x = {0.1534, 0.3068, -0.1561, -0.0073, 0, 0, 0}; },
+      [&](std::array<double, 7>* x, double* r) {
+        W w = {(*x)[0], (*x)[1], (*x)[2], (*x)[3]};
+        bool changed = false;
+        for (int i = 0; i < 20; ++i) {
+          const W before = w;
+          rk4<4>(&w, 0.01, f);
+          double y0 = foot(before), y1 = foot(w);
+          if (y0 >= 0 && y1 < 0 && std::signbit(before[1]) == std::signbit(w[1]) && w[2] < 0 &&
+              w[1] < 0) {
+            W lo = before, trial = before;
+            double t0 = 0, t1 = 0.01, tt = 0;
+            for (int it = 0; it < 10; ++it) {
+              const double dt = (t1 - t0) * y0 / (y0 - y1);
+              trial = lo;
+              rk4<4>(&trial, dt, f);
+              tt = t0 + dt;
+              const double y = foot(trial);
+              if (std::fabs(y) < 1e-11) break;
+              if (y > 0) {
+                lo = trial;
+                t0 = tt;
+                y0 = y;
+              } else {
+                t1 = tt;
+                y1 = y;
               }
             }
-            (*x)[0] = w[0], (*x)[1] = w[1], (*x)[2] = w[2], (*x)[3] = w[3];
-            (*x)[4] = changed;
-            (*x)[6] += 200000;
-            const bool fallen = std::fabs(w[0]) > M_PI / 8 || std::fabs(w[1] - 2 * w[0]) > M_PI / 4;
-            *r = fallen ? -100 : (changed ? std::min(200 * std::sin(w[0]), 30.0) : -1);
-            return fallen || (*x)[6] > 100e6;
-          });
+            const double c2 = std::cos(2 * trial[0]);
+            (*x)[5] += std::sin(trial[0] - trial[1]) - std::sin(trial[0]);
+            w = {-trial[0], -2 * trial[0], trial[2] * c2, trial[2] * c2 * (1 - c2)};
+            if (0.01 - tt > 0) rk4<4>(&w, 0.01 - tt, f);
+            changed = true;
+          }
+        }
+        (*x)[0] = w[0], (*x)[1] = w[1], (*x)[2] = w[2], (*x)[3] = w[3];
+        (*x)[4] = changed;
+        (*x)[6] += 200000;
+        const bool fallen = std::fabs(w[0]) > M_PI / 8 || std::fabs(w[1] - 2 * w[0]) > M_PI / 4;
+        *r = fallen ? -100 : (changed ? std::min(200 * std::sin(w[0]), 30.0) : -1);
+        return fallen || (*x)[6] > 100e6;
+      });
 }
 
 // Swimmer reaching (3 segments).
 void BM_Swimmer_Component(benchmark::State& s) {
-  component(s, "environment:\n  type: environment/modeled\n  model:\n    type: model/dynamical\n"
-               "    control_step: 0.05\n    integration_steps: 5\n    dynamics:\n      type: dynamics/swimmer\n"
-               "      segments: 3\n  task:\n    type: task/swimmer/reaching\n    segments: 3\n",
+  component(s,
+            "environment:\n  type: environment/modeled\n  model:\n    type: model/dynamical\n"
+            "    control_step: 0.05\n    integration_steps: 5\n    dynamics:\n      type: "
+            "dynamics/swimmer\n"
+            "      segments: 3\n  task:\n    type: task/swimmer/reaching\n    segments: 3\n",
             vec({1, -1}));
 }
 void BM_Swimmer_Bare(benchmark::State& st) {
@@ -440,17 +526,20 @@ void BM_Swimmer_Bare(benchmark::State& st) {
   const double* u = action({1, -1});
   auto f = [&](const std::array<double, 11>& x, std::array<double, 11>* xd) {
     V3 c, s, w;
-    for (int i = 0; i < d; ++i) c[i] = std::cos(x[2 + i]), s[i] = std::sin(x[2 + i]), w[i] = x[7 + i];
+    for (int i = 0; i < d; ++i)
+      c[i] = std::cos(x[2 + i]), s[i] = std::sin(x[2 + i]), w[i] = x[7 + i];
     const V3 vx = (P * (-w.cwiseProduct(s))).array() + x[5];
     const V3 vy = (P * w.cwiseProduct(c)).array() + x[6];
-    const V3 vn = -s.cwiseProduct(vx) + c.cwiseProduct(vy), vt = c.cwiseProduct(vx) + s.cwiseProduct(vy);
+    const V3 vn = -s.cwiseProduct(vx) + c.cwiseProduct(vy),
+             vt = c.cwiseProduct(vx) + s.cwiseProduct(vy);
     M3 E3;
     V3 rhs;
     for (int i = 0; i < d; ++i) {
       double e1 = 0, e2n = 0, e2t = 0;
       for (int j = 0; j < d; ++j) {
         const double gij = G(i, j), pji = P(j, i);
-        const double xij = -s[i] * gij * c[j] + c[i] * gij * s[j], yij = -c[i] * gij * s[j] + s[i] * gij * c[j];
+        const double xij = -s[i] * gij * c[j] + c[i] * gij * s[j],
+                     yij = -c[i] * gij * s[j] + s[i] * gij * c[j];
         e1 += (xij * w[j] + w[i] * yij) * w[j];
         e2n += (s[i] * pji * s[j] + c[i] * pji * c[j]) * vn[j];
         e2t += (-s[i] * pji * c[j] + c[i] * pji * s[j]) * vt[j];
@@ -461,16 +550,26 @@ void BM_Swimmer_Bare(benchmark::State& st) {
       rhs[i] = e1 - 7.5 * e2n - 7.5 * w[i] / 12 - 0.3 * e2t + torque;
     }
     const V3 acc = E3.ldlt().solve(rhs);
-    *xd = {x[5], x[6], w[0], w[1], w[2], -(7.5 * vn.dot(-s) + 0.3 * vt.dot(c)) / 3,
-           -(7.5 * vn.dot(c) + 0.3 * vt.dot(s)) / 3, acc[0], acc[1], acc[2], 1};
+    *xd = {x[5],
+           x[6],
+           w[0],
+           w[1],
+           w[2],
+           -(7.5 * vn.dot(-s) + 0.3 * vt.dot(c)) / 3,
+           -(7.5 * vn.dot(c) + 0.3 * vt.dot(s)) / 3,
+           acc[0],
+           acc[1],
+           acc[2],
+           1};
   };
-  bare<11>(st, [](std::array<double, 11>* x) { *x = {15, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}; },
-           [&](std::array<double, 11>* x, double* r) {
-             for (int i = 0; i < 5; ++i) rk4<11>(x, 0.01, f);
-             const double d2 = (*x)[0] * (*x)[0] + (*x)[1] * (*x)[1];
-             *r = -d2 / std::sqrt(d2 + 1) - 0.01 * (u[0] * u[0] + u[1] * u[1]);
-             return (*x)[10] > 20;
-           });
+  bare<11>(
+      st, [](std::array<double, 11>* x) { *x = {15, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}; },
+      [&](std::array<double, 11>* x, double* r) {
+        for (int i = 0; i < 5; ++i) rk4<11>(x, 0.01, f);
+        const double d2 = (*x)[0] * (*x)[0] + (*x)[1] * (*x)[1];
+        *r = -d2 / std::sqrt(d2 + 1) - 0.01 * (u[0] * u[0] + u[1] * u[1]);
+        return (*x)[10] > 20;
+      });
 }
 
 BENCHMARK(BM_CartPole_Component);

@@ -47,7 +47,8 @@ GRL_REGISTER_TYPE(AcrobotDynamics, "dynamics/acrobot", "Acrobot dynamics");
 
 void require_state(const Vector& s, const std::string& path) {
   if (s.size() != 5) {
-    throw NumericError(path, "expected a 5-element acrobot state, found " + std::to_string(s.size()));
+    throw NumericError(path,
+                       "expected a 5-element acrobot state, found " + std::to_string(s.size()));
   }
 }
 
@@ -76,7 +77,8 @@ class AcrobotBalancingTask : public Task {
     obs->absorbing = *terminal == kAbsorbing;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     *reward = failed(next) ? 0 : 1;
   }
 
@@ -121,7 +123,8 @@ class AcrobotRegulatorTask : public RegulatorTask {
     *terminal = regulator_terminal(s);
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     normalize(s, &scratch_);
     *reward = regulator_reward(scratch_, a);
   }

@@ -35,7 +35,7 @@ class CartDoublePoleDynamics : public Dynamics {
     // U - C q' - G
     Eigen::Vector3d rhs;
     rhs << u[0] - (-kH2 * w1 * s1 * w1 - kH3 * w2 * s2 * w2),  //
-        -(kH5 * w2 * s12 * w2) + kH7 * s1,                    //
+        -(kH5 * w2 * s12 * w2) + kH7 * s1,                     //
         -(-kH5 * w1 * s12 * w1) + kH8 * s2;
     Eigen::Vector3d acc = m.ldlt().solve(rhs);
     double x_rate = xdot;
@@ -61,8 +61,8 @@ GRL_REGISTER_TYPE(CartDoublePoleDynamics, "dynamics/cart_double_pole",
 
 void require_state(const Vector& s, const std::string& path) {
   if (s.size() != 7) {
-    throw NumericError(path, "expected a 7-element cart-double-pole state, found " +
-                                 std::to_string(s.size()));
+    throw NumericError(
+        path, "expected a 7-element cart-double-pole state, found " + std::to_string(s.size()));
   }
 }
 
@@ -91,7 +91,8 @@ class CartDoublePoleBalancingTask : public Task {
     obs->absorbing = *terminal == kAbsorbing;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     *reward = failed(next) ? 0 : 6.2 - std::fabs(s[0]) - std::fabs(s[1]) - std::fabs(s[2]);
   }
 
@@ -127,8 +128,8 @@ class CartDoublePoleSwingupTask : public Task {
     const Vector max = make_vector({kEndStop, 2 * M_PI, 2 * M_PI, 10, 5 * M_PI, 5 * M_PI});
     Vector min = -max;
     min[1] = min[2] = 0;
-    const double potential_min = -2 * kEndStop * kEndStop - 0.1 * 100 - 2 * M_PI * M_PI -
-                                 0.2 * (5 * M_PI) * (5 * M_PI);
+    const double potential_min =
+        -2 * kEndStop * kEndStop - 0.1 * 100 - 2 * M_PI * M_PI - 0.2 * (5 * M_PI) * (5 * M_PI);
     provide(config, min, max, make_vector({-kMaxForce}), make_vector({kMaxForce}),
             potential_min - kFailurePenalty, 0);
   }
@@ -147,7 +148,8 @@ class CartDoublePoleSwingupTask : public Task {
     obs->absorbing = *terminal == kAbsorbing;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     const double a1 = upright_distance(s[1]), a2 = upright_distance(s[2]);
     *reward = -2 * s[0] * s[0] - 0.1 * s[3] * s[3] - a1 * a1 - 0.1 * s[4] * s[4] - a2 * a2 -
               0.1 * s[5] * s[5] - (failed(next) ? kFailurePenalty : 0);

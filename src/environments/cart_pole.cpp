@@ -21,8 +21,9 @@ constexpr double kDeg = M_PI / 180;
 class CartPoleDynamics : public Dynamics {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Int("end_stop", "Model the cart's end stops (5-D state) or only the pole (3-D)", 1)
-                          .range(0, 1));
+    config->push_back(
+        CRP::Int("end_stop", "Model the cart's end stops (5-D state) or only the pole (3-D)", 1)
+            .range(0, 1));
   }
 
   void configure(Configuration& config) override { end_stop_ = config.get<bool>("end_stop"); }
@@ -64,7 +65,8 @@ GRL_REGISTER_TYPE(CartPoleDynamics, "dynamics/cart_pole", "Cart-pole dynamics fr
 
 void require_state(const Vector& s, Eigen::Index n, const std::string& path) {
   if (s.size() != n) {
-    throw NumericError(path, "expected a " + std::to_string(n) + "-element state (with end stops), found " +
+    throw NumericError(path, "expected a " + std::to_string(n) +
+                                 "-element state (with end stops), found " +
                                  std::to_string(s.size()));
   }
 }
@@ -76,8 +78,9 @@ class CartPoleSwingupTask : public Task {
     config->push_back(CRP::Double("randomization", "Start state randomization", 0).range(0, 1));
     config->push_back(CRP::Int("shaping", "Whether to use reward shaping", 0).range(0, 1));
     config->push_back(CRP::Double("gamma", "Discount rate for reward shaping", 1).range(0, 1));
-    config->push_back(CRP::Int("end_stop_penalty", "Terminate episode with penalty when end stop is reached", 1)
-                          .range(0, 1));
+    config->push_back(
+        CRP::Int("end_stop_penalty", "Terminate episode with penalty when end stop is reached", 1)
+            .range(0, 1));
     config->push_back(CRP::Double("action_penalty", "Penalty for actions", 0).min(0));
     Task::request(role, config);
   }
@@ -93,8 +96,8 @@ class CartPoleSwingupTask : public Task {
         -2 * kEndStop * kEndStop - 0.1 * 10 * 10 - M_PI * M_PI - 0.1 * (5 * M_PI) * (5 * M_PI);
     provide(config, make_vector({-kEndStop, 0, -10, -5 * M_PI}),
             make_vector({kEndStop, 2 * M_PI, 10, 5 * M_PI}), make_vector({-kMaxForce}),
-            make_vector({kMaxForce}), potential_min - 2 * action_penalty_ - 10000 * end_stop_penalty_,
-            shaping_ ? 1 : 0);
+            make_vector({kMaxForce}),
+            potential_min - 2 * action_penalty_ - 10000 * end_stop_penalty_, shaping_ ? 1 : 0);
   }
 
   void start(int test, Vector* state) override {
@@ -114,7 +117,8 @@ class CartPoleSwingupTask : public Task {
     obs->absorbing = *terminal == kAbsorbing;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     if (shaping_) {
       *reward = std::pow(gamma_, next[4] - s[4]) * potential(next) - potential(s) +
                 (succeeded(next) ? 1 : 0) - (end_stop_penalty_ && failed(next) ? 100 : 0);
@@ -184,7 +188,8 @@ class CartPoleBalancingTask : public Task {
     obs->absorbing = *terminal == kAbsorbing;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     if (failed(next)) {
       *reward = 0;
     } else {

@@ -18,8 +18,18 @@ namespace {
 
 // Layout of the full compass walker state.
 enum : int {
-  kTheta = 0, kPhi, kThetaD, kPhiD, kStanceChanged, kStanceFootX, kLastHipX, kHipVelocity,
-  kStepDistance, kTime, kTimeoutElement, kStateSize
+  kTheta = 0,
+  kPhi,
+  kThetaD,
+  kPhiD,
+  kStanceChanged,
+  kStanceFootX,
+  kLastHipX,
+  kHipVelocity,
+  kStepDistance,
+  kTime,
+  kTimeoutElement,
+  kStateSize
 };
 
 struct Walker {
@@ -39,12 +49,15 @@ class CompassWalkerSim {
   static double swing_foot_x(const Walker& w, double foot_x) {
     return hip_x(w, foot_x) + std::sin(w.theta - w.phi);
   }
-  static double swing_foot_y(const Walker& w) { return std::cos(w.theta) - std::cos(w.theta - w.phi); }
+  static double swing_foot_y(const Walker& w) {
+    return std::cos(w.theta) - std::cos(w.theta - w.phi);
+  }
 
   // One control step from `state` (11 elements) into `next`. `observer` (may be null) is called
   // after every integration sub-step with the sub-step's state.
   template <class Observer>
-  void step(const Vector& state, double u, Vector* next, bool average_velocity, Observer&& observer) const {
+  void step(const Vector& state, double u, Vector* next, bool average_velocity,
+            Observer&& observer) const {
     *next = state;
     Vector& s = *next;
     Walker w{state[kTheta], state[kPhi], state[kThetaD], state[kPhiD]};
@@ -96,8 +109,8 @@ class CompassWalkerSim {
     s[kStanceChanged] = changed ? 1 : 0;
     s[kStanceFootX] = foot_x;
     s[kLastHipX] = hip_start;
-    s[kHipVelocity] = average_velocity ? (hip_x(w, foot_x) - hip_start) / elapsed
-                                       : -w.thetad * std::cos(w.theta);
+    s[kHipVelocity] =
+        average_velocity ? (hip_x(w, foot_x) - hip_start) / elapsed : -w.thetad * std::cos(w.theta);
     s[kTime] = state[kTime] + elapsed;
   }
 
@@ -158,9 +171,12 @@ class CompassWalkerSim {
 };
 
 void request_walker(ConfigurationRequest* config) {
-  config->push_back(CRP::Double("control_step", "double.control_step", "Control step time", 0.2).min(0));
-  config->push_back(CRP::Int("integration_steps", "Number of integration steps per control step", 20).min(1));
-  config->push_back(CRP::Double("slope_angle", "double.slope_angle", "Inclination of the slope", 0.004));
+  config->push_back(
+      CRP::Double("control_step", "double.control_step", "Control step time", 0.2).min(0));
+  config->push_back(
+      CRP::Int("integration_steps", "Number of integration steps per control step", 20).min(1));
+  config->push_back(
+      CRP::Double("slope_angle", "double.slope_angle", "Inclination of the slope", 0.004));
 }
 
 void configure_walker(Configuration& config, CompassWalkerSim* sim, const std::string& path) {
@@ -171,14 +187,16 @@ void configure_walker(Configuration& config, CompassWalkerSim* sim, const std::s
 
 void require_state(const Vector& s, const std::string& path) {
   if (s.size() != kStateSize) {
-    throw NumericError(path, "expected an 11-element compass walker state, found " +
-                                 std::to_string(s.size()));
+    throw NumericError(
+        path, "expected an 11-element compass walker state, found " + std::to_string(s.size()));
   }
 }
 
 class CompassWalkerModel : public Model {
  public:
-  static void request(const std::string& role, ConfigurationRequest* config) { request_walker(config); }
+  static void request(const std::string& role, ConfigurationRequest* config) {
+    request_walker(config);
+  }
   void configure(Configuration& config) override { configure_walker(config, &sim_, path()); }
 
   double step(const Vector& state, const Vector& actuation, Vector* next) override {
@@ -191,7 +209,8 @@ class CompassWalkerModel : public Model {
   CompassWalkerSim sim_;
 };
 
-GRL_REGISTER_TYPE(CompassWalkerModel, "model/compass_walker", "Simplest walker model from Garcia et al.");
+GRL_REGISTER_TYPE(CompassWalkerModel, "model/compass_walker",
+                  "Simplest walker model from Garcia et al.");
 
 // The same walker with its state kept inside the model, an optional sub-step log and, with
 // use_avg_velocity, the hip velocity averaged over the control step.
@@ -199,11 +218,14 @@ class CompassWalkerSandboxModel : public SandboxModel {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     request_walker(config);
-    config->push_back(CRP::Obj("exporter", "exporter",
-                               "Optional exporter for transition log (supports time, state, observation)")
-                          .optional());
-    config->push_back(CRP::Int("use_avg_velocity", "Velocity type (0 = instantaneous, 1 = average over the control step)", 0)
-                          .range(0, 1));
+    config->push_back(
+        CRP::Obj("exporter", "exporter",
+                 "Optional exporter for transition log (supports time, state, observation)")
+            .optional());
+    config->push_back(
+        CRP::Int("use_avg_velocity",
+                 "Velocity type (0 = instantaneous, 1 = average over the control step)", 0)
+            .range(0, 1));
   }
 
   void configure(Configuration& config) override {
@@ -264,10 +286,13 @@ class CompassWalkerTask : public Task {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Double("timeout", "Learning episode timeout", 100).min(0));
-    config->push_back(CRP::Double("initial_state_variation", "Variation of initial state", 0.2).range(0, 1));
-    config->push_back(CRP::Double("slope_angle", "double.slope_angle", "Inclination of the slope", 0.004));
+    config->push_back(
+        CRP::Double("initial_state_variation", "Variation of initial state", 0.2).range(0, 1));
+    config->push_back(
+        CRP::Double("slope_angle", "double.slope_angle", "Inclination of the slope", 0.004));
     config->push_back(CRP::Double("negative_reward", "Negative reward on a fall (0 = none)", -100));
-    config->push_back(CRP::Vec("observe", "State elements observed by an agent", make_vector({1, 1, 1, 1, 1, 0, 0})));
+    config->push_back(CRP::Vec("observe", "State elements observed by an agent",
+                               make_vector({1, 1, 1, 1, 1, 0, 0})));
     config->push_back(CRP::Int("steps", "number of steps after which task is terminated", 0));
     Task::request(role, config);
   }
@@ -280,9 +305,9 @@ class CompassWalkerTask : public Task {
     steps_ = config.get<int>("steps");
     const Vector mask = config.get<Vector>("observe");
     if (mask.size() != 7) {
-      throw ConfigError("'observe' should have 7 elements (a 0/1 mask), found " +
-                            std::to_string(mask.size()),
-                        path());
+      throw ConfigError(
+          "'observe' should have 7 elements (a 0/1 mask), found " + std::to_string(mask.size()),
+          path());
     }
     observed_.clear();
     for (int i = 0; i < 7; ++i)
@@ -297,7 +322,8 @@ class CompassWalkerTask : public Task {
     }
     double rmin, rmax;
     action_range_ = reward_range(&rmin, &rmax);
-    provide(config, omin, omax, make_vector({-action_range_}), make_vector({action_range_}), rmin, rmax);
+    provide(config, omin, omax, make_vector({-action_range_}), make_vector({action_range_}), rmin,
+            rmax);
   }
 
   void start(int test, Vector* state) override {
@@ -307,7 +333,8 @@ class CompassWalkerTask : public Task {
     // Resample until the walker has the energy to pass over the top of its stance leg. Without
     // variation (test episodes) the nominal state is used as it is.
     for (int attempt = 0;; ++attempt) {
-      for (int i = 0; i < 4; ++i) x[i] = v > 0 ? nominal[i] * (1 - v + 2 * v * rng().uniform()) : nominal[i];
+      for (int i = 0; i < 4; ++i)
+        x[i] = v > 0 ? nominal[i] * (1 - v + 2 * v * rng().uniform()) : nominal[i];
       if (v == 0 || x[1] * x[1] / 2 + std::cos(x[0]) * std::cos(slope_) >= std::cos(slope_)) break;
       if (attempt > 100000) throw NumericError(path(), "no start state with enough energy to walk");
     }
@@ -323,10 +350,12 @@ class CompassWalkerTask : public Task {
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
     require_state(s, path());
-    double full[7] = {s[kTheta], s[kPhi] - 2 * s[kTheta], s[kThetaD], s[kPhiD] - 2 * s[kThetaD],
-                      s[kStanceChanged], s[kHipVelocity], s[kStepDistance]};
+    double full[7] = {
+        s[kTheta],         s[kPhi] - 2 * s[kTheta], s[kThetaD],      s[kPhiD] - 2 * s[kThetaD],
+        s[kStanceChanged], s[kHipVelocity],         s[kStepDistance]};
     obs->v.resize(static_cast<Eigen::Index>(observed_.size()));
-    for (size_t k = 0; k < observed_.size(); ++k) obs->v[static_cast<Eigen::Index>(k)] = full[observed_[k]];
+    for (size_t k = 0; k < observed_.size(); ++k)
+      obs->v[static_cast<Eigen::Index>(k)] = full[observed_[k]];
     if (fallen(s)) {
       *terminal = kAbsorbing;
     } else if (s[kTime] > s[kTimeoutElement] || (steps_ > 0 && s[kStanceChanged] != 0)) {
@@ -357,7 +386,8 @@ class CompassWalkerWalkTask : public CompassWalkerTask {
     CompassWalkerTask::request(role, config);
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     if (negative_reward_ != 0 && fallen(next)) {
       *reward = negative_reward_;
     } else if (next[kStanceChanged] != 0) {
@@ -383,7 +413,8 @@ class CompassWalkerVrefTask : public CompassWalkerTask {
   static void request(const std::string& role, ConfigurationRequest* config) {
     CompassWalkerTask::request(role, config);
     config->push_back(CRP::Double("reference_velocity", "Reference velocity", 0.12));
-    config->push_back(CRP::Int("per_step_reward", "If set, give reward per every step", 0).range(0, 1));
+    config->push_back(
+        CRP::Int("per_step_reward", "If set, give reward per every step", 0).range(0, 1));
   }
 
   void configure(Configuration& config) override {
@@ -392,7 +423,8 @@ class CompassWalkerVrefTask : public CompassWalkerTask {
     CompassWalkerTask::configure(config);
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     if (negative_reward_ != 0 && fallen(next)) {
       *reward = negative_reward_;
       return;
@@ -417,7 +449,8 @@ class CompassWalkerVrefTask : public CompassWalkerTask {
   bool per_step_ = false;
 };
 
-GRL_REGISTER_TYPE(CompassWalkerVrefTask, "task/compass_walker/vref", "Compass walker tracking velocity task");
+GRL_REGISTER_TYPE(CompassWalkerVrefTask, "task/compass_walker/vref",
+                  "Compass walker tracking velocity task");
 
 // Velocity tracking with a quadratic torque cost (kTorqueCost * u^2).
 class CompassWalkerVrefuTask : public CompassWalkerVrefTask {

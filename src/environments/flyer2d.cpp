@@ -25,7 +25,8 @@ inline void stop_outward(double pos, double lo, double hi, double* rate, double*
 class Flyer2dDynamics : public Dynamics {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Int("obstacle", "Block upward motion under the obstacle", 0).range(0, 1));
+    config->push_back(
+        CRP::Int("obstacle", "Block upward motion under the obstacle", 0).range(0, 1));
   }
 
   void configure(Configuration& config) override { obstacle_ = config.get<bool>("obstacle"); }
@@ -62,8 +63,9 @@ class Flyer2dRegulatorTask : public RegulatorTask {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     RegulatorTask::request(role, config);
-    request_defaults(config, Vector::Zero(6), Vector::Zero(6), make_vector({0.1, 0.1, 0.1, 0, 0, 0}),
-                     make_vector({1, 1, 1, 0, 0, 0}), make_vector({0.01, 0.01}), 2.99);
+    request_defaults(config, Vector::Zero(6), Vector::Zero(6),
+                     make_vector({0.1, 0.1, 0.1, 0, 0, 0}), make_vector({1, 1, 1, 0, 0, 0}),
+                     make_vector({0.01, 0.01}), 2.99);
     config->push_back(CRP::Double("action_range", "Range of allowed actions", 1).min(0));
   }
 
@@ -78,7 +80,8 @@ class Flyer2dRegulatorTask : public RegulatorTask {
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
     if (s.size() != 7) {
-      throw NumericError(path(), "expected a 7-element flyer2d state, found " + std::to_string(s.size()));
+      throw NumericError(path(),
+                         "expected a 7-element flyer2d state, found " + std::to_string(s.size()));
     }
     obs->v = s.head(6);
     obs->v[2] = wrap_centered(s[2]);
@@ -87,7 +90,8 @@ class Flyer2dRegulatorTask : public RegulatorTask {
     if (std::fabs(s[0]) >= 1 || std::fabs(s[1]) >= 1) *terminal = kTimeout;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     scratch_ = s.head(6);
     scratch_[2] = std::fmod(s[2], M_PI);
     *reward = regulator_reward(scratch_, a);

@@ -16,8 +16,9 @@ class MountainDynamics : public Dynamics {
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Double("mass", "Car mass", 1).min(0));
     config->push_back(CRP::Double("gravity", "Gravitational acceleration", 1).min(0));
-    config->push_back(CRP::Double("friction", "Coefficient of viscous friction between car and ground", 0.05)
-                          .min(0));
+    config->push_back(
+        CRP::Double("friction", "Coefficient of viscous friction between car and ground", 0.05)
+            .min(0));
     config->push_back(CRP::Double("stiffness", "Spring constant of walls", 1000).min(0));
     config->push_back(CRP::Obj("map", "mapping/puddle", "Height map"));
   }
@@ -72,7 +73,8 @@ class MountainRegulatorTask : public RegulatorTask {
   }
 };
 
-GRL_REGISTER_TYPE(MountainRegulatorTask, "task/mountain/regulator", "Mountain world regulator task");
+GRL_REGISTER_TYPE(MountainRegulatorTask, "task/mountain/regulator",
+                  "Mountain world regulator task");
 
 }  // namespace
 }  // namespace grl

@@ -34,8 +34,10 @@ std::vector<Polygon> maze(int id) {
 class PinballModel : public Model {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Double("control_step", "double.control_step", "Control step time", 0.05).min(0));
-    config->push_back(CRP::Int("integration_steps", "Number of integration steps per control step", 5).min(1));
+    config->push_back(
+        CRP::Double("control_step", "double.control_step", "Control step time", 0.05).min(0));
+    config->push_back(
+        CRP::Int("integration_steps", "Number of integration steps per control step", 5).min(1));
     config->push_back(CRP::Double("restitution", "Coefficient of restitution", 0.5).range(0, 1));
     config->push_back(CRP::Double("radius", "Ball radius", 0.01).min(0));
     config->push_back(CRP::Int("maze", "Maze ID", 0).range(0, 1));
@@ -52,8 +54,8 @@ class PinballModel : public Model {
 
   double step(const Vector& state, const Vector& a, Vector* next) override {
     if (state.size() != 5) {
-      throw NumericError(path(), "expected a 5-element pinball state, found " +
-                                     std::to_string(state.size()));
+      throw NumericError(
+          path(), "expected a 5-element pinball state, found " + std::to_string(state.size()));
     }
     *next = state;
     Vector& s = *next;
@@ -143,7 +145,8 @@ class PinballMovementTask : public Task {
     obs->absorbing = *terminal == kAbsorbing;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     *reward = succeeded(next) ? 100 : -1;
   }
 

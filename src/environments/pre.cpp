@@ -26,8 +26,10 @@ class NoiseEnvironment : public Environment {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Obj("environment", "environment", "Environment to inject noise into"));
-    config->push_back(CRP::Vec("sensor_noise", "Additive sensor noise standard deviation", Vector()));
-    config->push_back(CRP::Vec("actuator_noise", "Additive actuator noise standard deviation", Vector()));
+    config->push_back(
+        CRP::Vec("sensor_noise", "Additive sensor noise standard deviation", Vector()));
+    config->push_back(
+        CRP::Vec("actuator_noise", "Additive actuator noise standard deviation", Vector()));
   }
 
   void configure(Configuration& config) override {
@@ -73,7 +75,8 @@ GRL_REGISTER_TYPE(NoiseEnvironment, "environment/pre/noise", "Injects noise into
 class ShapingEnvironment : public Environment {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Obj("environment", "environment", "Environment to add reward shaping to"));
+    config->push_back(
+        CRP::Obj("environment", "environment", "Environment to add reward shaping to"));
     config->push_back(CRP::Obj("shaping_function", "mapping", "Potential function over states"));
     config->push_back(CRP::Double("gamma", "Discount factor", 0.97).range(0, 1));
   }
@@ -106,7 +109,8 @@ class ShapingEnvironment : public Environment {
   Vector out_;
 };
 
-GRL_REGISTER_TYPE(ShapingEnvironment, "environment/pre/shaping", "Adds reward shaping to an environment");
+GRL_REGISTER_TYPE(ShapingEnvironment, "environment/pre/shaping",
+                  "Adds reward shaping to an environment");
 
 }  // namespace
 }  // namespace grl

@@ -28,8 +28,8 @@ class PuddleModel : public Model {
 
   double step(const Vector& state, const Vector& u, Vector* next) override {
     if (state.size() != 5) {
-      throw NumericError(path(), "expected a 5-element puddle state, found " +
-                                     std::to_string(state.size()));
+      throw NumericError(
+          path(), "expected a 5-element puddle state, found " + std::to_string(state.size()));
     }
     *next = state;
     Vector& s = *next;
@@ -75,7 +75,8 @@ class PuddleRegulatorTask : public RegulatorTask {
             make_vector({1, 1}), -1000, 0);
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     *reward = regulator_reward(s, a) - penalty_ * map_->height(s[0], s[1]);
   }
 

@@ -1,10 +1,11 @@
 // environment/sandbox: an environment around a SandboxModel, whose state lives inside the model
 // (non-Markov from the outside); otherwise it behaves like environment/modeled (facts 0.2).
+#include "grl/environments/sandbox.h"
+
 #include <iomanip>
 
 #include "grl/core/component.h"
 #include "grl/environments/environment.h"
-#include "grl/environments/sandbox.h"
 #include "grl/misc/exporter.h"
 #include "grl/signals/signal.h"
 
@@ -15,13 +16,15 @@ class SandboxEnvironment : public Environment {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Obj("model", "sandbox_model", "Environment model"));
-    config->push_back(CRP::Obj("task", "task", "Task to perform in the environment (should match model)"));
+    config->push_back(
+        CRP::Obj("task", "task", "Task to perform in the environment (should match model)"));
     config->push_back(CRP::Obj("exporter", "exporter",
                                "Optional exporter for transition log (supports time, state, "
                                "observation, action, reward, terminal)")
                           .optional());
-    config->push_back(CRP::Int("discrete_time", "Return a step time of 1 instead of the control step", 1)
-                          .range(0, 1));
+    config->push_back(
+        CRP::Int("discrete_time", "Return a step time of 1 instead of the control step", 1)
+            .range(0, 1));
     config->push_back(CRP::Provided("state", "signal/vector.state", "Current state of the model"));
   }
 
@@ -32,7 +35,8 @@ class SandboxEnvironment : public Environment {
     discrete_time_ = config.get<bool>("discrete_time");
     state_signal_ = create_component_as<VectorSignal>(*this, "signal/vector", "state");
     config.set("state", state_signal_.get());
-    if (exporter_) exporter_->init({"time", "state", "observation", "action", "reward", "terminal"});
+    if (exporter_)
+      exporter_->init({"time", "state", "observation", "action", "reward", "terminal"});
   }
 
   void reconfigure(const Configuration& config) override {

@@ -17,7 +17,8 @@ constexpr double kK1 = 7.5, kK2 = 0.3;  // normal and tangential viscous frictio
 class SwimmerDynamics : public Dynamics {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Int("segments", "int.swimmer/segments", "Number of swimmer segments", 5).range(2, 20));
+    config->push_back(
+        CRP::Int("segments", "int.swimmer/segments", "Number of swimmer segments", 5).range(2, 20));
   }
 
   void configure(Configuration& config) override {
@@ -36,8 +37,16 @@ class SwimmerDynamics : public Dynamics {
     u_ = u.leftCols(d - 1);
     g_ = p_.transpose() * masses_.asDiagonal() * p_;
     total_mass_ = masses_.sum();
-    c_.resize(d); s_.resize(d); w_.resize(d); vx_.resize(d); vy_.resize(d); vn_.resize(d);
-    vt_.resize(d); tmp_.resize(d); rhs_.resize(d); acc_.resize(d);
+    c_.resize(d);
+    s_.resize(d);
+    w_.resize(d);
+    vx_.resize(d);
+    vy_.resize(d);
+    vn_.resize(d);
+    vt_.resize(d);
+    tmp_.resize(d);
+    rhs_.resize(d);
+    acc_.resize(d);
     e3_.resize(d, d);
     ldlt_ = Eigen::LDLT<Matrix>(d);
   }
@@ -48,18 +57,23 @@ class SwimmerDynamics : public Dynamics {
   void eval(const Vector& x, const Vector& u, Vector* xd) const override {
     // Fixed-size kernels for the usual segment counts (no heap, unrolled loops).
     switch (d_) {
-      case 3: return eval_fixed<3>(x, u, xd);
-      case 4: return eval_fixed<4>(x, u, xd);
-      case 5: return eval_fixed<5>(x, u, xd);
-      default: return eval_dynamic(x, u, xd);
+      case 3:
+        return eval_fixed<3>(x, u, xd);
+      case 4:
+        return eval_fixed<4>(x, u, xd);
+      case 5:
+        return eval_fixed<5>(x, u, xd);
+      default:
+        return eval_dynamic(x, u, xd);
     }
   }
 
  private:
   // The facts' equations; D = segment count (Eigen::Dynamic for any count).
   template <int D, class Vec, class Mat, class Solver>
-  void kernel(const Vector& x, const Vector& u, Vector* xd, Vec& c, Vec& s, Vec& w, Vec& vx, Vec& vy,
-              Vec& vn, Vec& vt, Vec& tmp, Vec& rhs, Vec& acc, Mat& e3, Solver& solver) const {
+  void kernel(const Vector& x, const Vector& u, Vector* xd, Vec& c, Vec& s, Vec& w, Vec& vx,
+              Vec& vy, Vec& vn, Vec& vt, Vec& tmp, Vec& rhs, Vec& acc, Mat& e3,
+              Solver& solver) const {
     const Eigen::Index d = d_;
     using MapM = Eigen::Map<const Eigen::Matrix<double, D, D>>;
     const MapM p(p_.data(), d, d), g(g_.data(), d, d);
@@ -144,11 +158,14 @@ class SwimmerReachingTask : public Task {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Double("timeout", "Episode timeout", 20).min(0));
-    config->push_back(CRP::Double("randomization", "Level of start state randomization", 0).range(0, 1));
-    config->push_back(CRP::Int("segments", "int.swimmer/segments", "Number of swimmer segments", 5).range(2, 20));
+    config->push_back(
+        CRP::Double("randomization", "Level of start state randomization", 0).range(0, 1));
+    config->push_back(
+        CRP::Int("segments", "int.swimmer/segments", "Number of swimmer segments", 5).range(2, 20));
     config->push_back(CRP::Double("cx", "Distance cost weight", 1).min(0));
     config->push_back(CRP::Double("cu", "Action cost weight", 0.01).min(0));
-    config->push_back(CRP::Int("wrap_angles", "Wrap relative joint angles into [-pi, pi]", 1).range(0, 1));
+    config->push_back(
+        CRP::Int("wrap_angles", "Wrap relative joint angles into [-pi, pi]", 1).range(0, 1));
     Task::request(role, config);
   }
 
@@ -180,7 +197,8 @@ class SwimmerReachingTask : public Task {
     const Eigen::Index d = d_;
     state->setZero(2 * d + 5);
     const double rho = test ? 0.0 : randomization_;
-    for (Eigen::Index i = 0; i < state->size(); ++i) (*state)[i] = rng().uniform(-1, 1) * rho * M_PI;
+    for (Eigen::Index i = 0; i < state->size(); ++i)
+      (*state)[i] = rng().uniform(-1, 1) * rho * M_PI;
     (*state)[2] = 0;
     for (Eigen::Index i = 0; i < d; ++i) (*state)[d + 4 + i] = 0;
     (*state)[2 * d + 4] = 0;
@@ -192,9 +210,9 @@ class SwimmerReachingTask : public Task {
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
     const Eigen::Index d = d_;
     if (s.size() != 2 * d + 5) {
-      throw NumericError(path(), "expected a " + std::to_string(2 * d + 5) +
-                                     "-element state for " + std::to_string(d) +
-                                     " segments, found " + std::to_string(s.size()));
+      throw NumericError(path(), "expected a " + std::to_string(2 * d + 5) + "-element state for " +
+                                     std::to_string(d) + " segments, found " +
+                                     std::to_string(s.size()));
     }
     double nx = s[0], ny = s[1], nvx = s[d + 2], nvy = s[d + 3];
     for (Eigen::Index j = 0; j < d; ++j) {
@@ -219,7 +237,8 @@ class SwimmerReachingTask : public Task {
     *terminal = s[2 * d + 4] > timeout_ ? kTimeout : kContinue;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     const double d2 = next[0] * next[0] + next[1] * next[1];
     *reward = -cx_ * d2 / std::sqrt(d2 + 1) - cu_ * a.squaredNorm();
   }

@@ -41,8 +41,8 @@ GRL_REGISTER_TYPE(TlmDynamics, "dynamics/tlm", "Two-link manipulator dynamics");
 
 void require_state(const Vector& s, const std::string& path) {
   if (s.size() != 5) {
-    throw NumericError(path, "expected a 5-element two-link manipulator state, found " +
-                                 std::to_string(s.size()));
+    throw NumericError(
+        path, "expected a 5-element two-link manipulator state, found " + std::to_string(s.size()));
   }
 }
 
@@ -59,8 +59,8 @@ class TlmBalancingTask : public Task {
 
   void configure(Configuration& config) override {
     provide(config, make_vector({0, 0, -kMaxVel, -kMaxVel}),
-            make_vector({2 * M_PI, 2 * M_PI, kMaxVel, kMaxVel}), -tlm_action_max(), tlm_action_max(),
-            -2 * M_PI * M_PI - 0.1 * kMaxVel * kMaxVel, 0);
+            make_vector({2 * M_PI, 2 * M_PI, kMaxVel, kMaxVel}), -tlm_action_max(),
+            tlm_action_max(), -2 * M_PI * M_PI - 0.1 * kMaxVel * kMaxVel, 0);
   }
 
   void start(int test, Vector* state) override {
@@ -77,7 +77,8 @@ class TlmBalancingTask : public Task {
     *terminal = s[4] > kTimeout_ ? kTimeout : kContinue;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     const double a1 = upright_distance(next[0]), a2 = upright_distance(next[1]);
     *reward = -a1 * a1 - 0.05 * next[2] * next[2] - a2 * a2 - 0.05 * next[3] * next[3];
   }
@@ -107,7 +108,8 @@ class TlmRegulatorTask : public RegulatorTask {
     RegulatorTask::configure(config);
     require_sizes(4, 2, "two-link manipulator");
     provide(config, make_vector({-M_PI, -M_PI, -kMaxVel, -kMaxVel}),
-            make_vector({M_PI, M_PI, kMaxVel, kMaxVel}), -tlm_action_max(), tlm_action_max(), -1000, 0);
+            make_vector({M_PI, M_PI, kMaxVel, kMaxVel}), -tlm_action_max(), tlm_action_max(), -1000,
+            0);
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
@@ -117,7 +119,8 @@ class TlmRegulatorTask : public RegulatorTask {
     *terminal = regulator_terminal(s);
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     normalize(s, &scratch_);
     *reward = regulator_reward(scratch_, a);
   }
@@ -163,7 +166,8 @@ class TlmReachingTask : public Task {
     *terminal = s[4] > kTimeout_ ? kTimeout : kContinue;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     double px, py;
     effector(s, &px, &py);
     *reward = -((goal_x_ - px) * (goal_x_ - px) + (goal_y_ - py) * (goal_y_ - py));

@@ -20,18 +20,28 @@ class WindyModel : public Model {
  public:
   double step(const Vector& state, const Vector& action, Vector* next) override {
     if (state.size() != 3) {
-      throw NumericError(path(), "expected a 3-element windy state, found " + std::to_string(state.size()));
+      throw NumericError(path(),
+                         "expected a 3-element windy state, found " + std::to_string(state.size()));
     }
     *next = state;
     const double av = action[0];
-    const int a = std::isfinite(av) ? std::clamp(static_cast<int>(std::clamp(av, -1.0, 4.0)), 0, 3) : 0;
+    const int a =
+        std::isfinite(av) ? std::clamp(static_cast<int>(std::clamp(av, -1.0, 4.0)), 0, 3) : 0;
     int x = static_cast<int>(state[0]), y = static_cast<int>(state[1]);
     const int wind = kWind[std::clamp(x, 0, kWidth - 1)];
     switch (a) {
-      case 0: ++y; break;
-      case 1: --y; break;
-      case 2: ++x; break;
-      default: --x; break;
+      case 0:
+        ++y;
+        break;
+      case 1:
+        --y;
+        break;
+      case 2:
+        ++x;
+        break;
+      default:
+        --x;
+        break;
     }
     y += wind;
     (*next)[0] = std::clamp(x, 0, kWidth - 1);
@@ -64,7 +74,8 @@ class WindyMovementTask : public Task {
     obs->absorbing = *terminal == kAbsorbing;
   }
 
-  void evaluate(const Vector& s, const Vector& a, const Vector& next, double* reward) const override {
+  void evaluate(const Vector& s, const Vector& a, const Vector& next,
+                double* reward) const override {
     *reward = -1;
   }
 

@@ -27,9 +27,12 @@ class CsvExporter : public Exporter {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Str("file", "Output base filename", ""));
-    config->push_back(CRP::Str("fields", "Comma-separated list of fields to write (empty = all)", ""));
-    config->push_back(CRP::Str("style", "Header style", "line").options({"none", "line", "meshup"}));
-    config->push_back(CRP::Str("variant", "Variant to export", "all").options({"test", "learn", "all"}));
+    config->push_back(
+        CRP::Str("fields", "Comma-separated list of fields to write (empty = all)", ""));
+    config->push_back(
+        CRP::Str("style", "Header style", "line").options({"none", "line", "meshup"}));
+    config->push_back(
+        CRP::Str("variant", "Variant to export", "all").options({"test", "learn", "all"}));
     config->push_back(CRP::Int("enabled", "Enable writing to output file", 1).range(0, 1).online());
     config->push_back(CRP::Int("offset", "Number of the first run", 0));
   }
@@ -46,7 +49,8 @@ class CsvExporter : public Exporter {
 
   void configure(Configuration& config) override {
     file_ = config.get<std::string>("file");
-    if (file_.empty()) throw ConfigError("expected an output base filename in 'file', found nothing", path());
+    if (file_.empty())
+      throw ConfigError("expected an output base filename in 'file', found nothing", path());
     requested_.clear();
     for (const std::string& f : text::split(config.get<std::string>("fields"), ',')) {
       const std::string name = text::trim(f);
@@ -76,8 +80,8 @@ class CsvExporter : public Exporter {
       while (k < fields.size() && fields[k] != name) ++k;
       if (k == fields.size()) {
         throw ConfigError("Requested unregistered field '" + name + "'" +
-                              text::did_you_mean(name, fields) + "; available: " +
-                              text::join(fields, ", "),
+                              text::did_you_mean(name, fields) +
+                              "; available: " + text::join(fields, ", "),
                           path());
       }
       order_.push_back(k);
@@ -186,16 +190,19 @@ class CsvImporter : public Importer {
 
   void configure(Configuration& config) override {
     file_ = config.get<std::string>("file");
-    if (file_.empty()) throw ConfigError("expected an input base filename in 'file', found nothing", path());
+    if (file_.empty())
+      throw ConfigError("expected an input base filename in 'file', found nothing", path());
     fields_.clear();
     for (const std::string& f : text::split(config.get<std::string>("fields"), ',')) {
       const std::string name = text::trim(f);
       if (!name.empty()) fields_.push_back(name);
     }
     if (role() == "static" && !fields_.empty()) {
-      throw ConfigError("Tried to specify fields of static importer (the user of a static importer "
-                        "supplies them), found '" + config.get<std::string>("fields") + "'",
-                        path());
+      throw ConfigError(
+          "Tried to specify fields of static importer (the user of a static importer "
+          "supplies them), found '" +
+              config.get<std::string>("fields") + "'",
+          path());
     }
   }
 
@@ -240,7 +247,8 @@ class CsvImporter : public Importer {
         data = true;
         break;
       }
-      while (!n.empty() && (n.back() == ',' || std::isspace(static_cast<unsigned char>(n.back())))) n.pop_back();
+      while (!n.empty() && (n.back() == ',' || std::isspace(static_cast<unsigned char>(n.back()))))
+        n.pop_back();
       const size_t bracket = n.find('[');
       if (bracket != std::string::npos) n = n.substr(0, bracket);
       names.push_back(text::trim(n));
@@ -272,18 +280,21 @@ class CsvImporter : public Importer {
     if (columns_.empty()) {
       values->resize(1);
       (*values)[0].resize(static_cast<Eigen::Index>(cells_.size()));
-      for (size_t c = 0; c < cells_.size(); ++c) (*values)[0][static_cast<Eigen::Index>(c)] = cells_[c];
+      for (size_t c = 0; c < cells_.size(); ++c)
+        (*values)[0][static_cast<Eigen::Index>(c)] = cells_[c];
       return true;
     }
     if (cells_.size() < column_count_) {
       throw Error(file_name_ + ":" + std::to_string(line_number_) + ": expected " +
-                  std::to_string(column_count_) + " values, found " + std::to_string(cells_.size()));
+                  std::to_string(column_count_) + " values, found " +
+                  std::to_string(cells_.size()));
     }
     values->resize(columns_.size());
     for (size_t f = 0; f < columns_.size(); ++f) {
       Vector& v = (*values)[f];
       v.resize(static_cast<Eigen::Index>(columns_[f].size()));
-      for (size_t j = 0; j < columns_[f].size(); ++j) v[static_cast<Eigen::Index>(j)] = cells_[columns_[f][j]];
+      for (size_t j = 0; j < columns_[f].size(); ++j)
+        v[static_cast<Eigen::Index>(j)] = cells_[columns_[f][j]];
     }
     return true;
   }

@@ -11,10 +11,12 @@ namespace {
 std::vector<double> acrobot(const std::vector<double>& s, double tau) {
   const double m1 = 1, m2 = 1, l1 = 1, lc1 = 0.5, lc2 = 0.5, i1 = 1, i2 = 1, g = 9.8;
   const double t1 = s[0], t2 = s[1], w1 = s[2], w2 = s[3];
-  const double d1 = m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2 * l1 * lc2 * std::cos(t2)) + i1 + i2;
+  const double d1 =
+      m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2 * l1 * lc2 * std::cos(t2)) + i1 + i2;
   const double d2 = m2 * (lc2 * lc2 + l1 * lc2 * std::cos(t2)) + i2;
   const double phi2 = m2 * lc2 * g * std::sin(t1 + t2);
-  const double phi1 = -m2 * l1 * lc2 * w2 * w2 * std::sin(t2) - 2 * m2 * l1 * lc2 * w2 * w1 * std::sin(t2) +
+  const double phi1 = -m2 * l1 * lc2 * w2 * w2 * std::sin(t2) -
+                      2 * m2 * l1 * lc2 * w2 * w1 * std::sin(t2) +
                       (m1 * lc1 + m2 * l1) * g * std::sin(t1) + phi2;
   const double a2 = (tau + d2 / d1 * phi1 - m2 * l1 * lc2 * w1 * w1 * std::sin(t2) - phi2) /
                     (m2 * lc2 * lc2 + i2 - d2 * d2 / d1);
@@ -48,7 +50,8 @@ TEST(AcrobotDynamics, DerivativeMatchesEquationsAtAChosenState) {
   // theta1-dot enters the second joint's Coriolis term squared: changing only theta1-dot's
   // sign leaves that term unchanged but flips the cross term.
   const std::vector<double> flipped = acrobot({0.7, -0.4, -1.5, -2.0, 0}, 0.6);
-  EXPECT_NEAR(derivative(*dyn, constant({0.7, -0.4, -1.5, -2.0, 0}), constant({0.6}))[3], flipped[3], 1e-12);
+  EXPECT_NEAR(derivative(*dyn, constant({0.7, -0.4, -1.5, -2.0, 0}), constant({0.6}))[3],
+              flipped[3], 1e-12);
 }
 
 TEST(AcrobotDynamics, EnergyIsConservedWithoutTorque) {
@@ -91,7 +94,8 @@ TEST(AcrobotDynamics, VelocityLimitsStopFurtherAcceleration) {
     EXPECT_LE(xd[2], 0);
     EXPECT_LE(xd[3], 0);
     const Vector slow = -fast;
-    const Vector xs = derivative(*dyn, constant({-t1, -0.3, -4 * M_PI - 0.1, -9 * M_PI - 0.1, 0}), constant({-1}));
+    const Vector xs = derivative(*dyn, constant({-t1, -0.3, -4 * M_PI - 0.1, -9 * M_PI - 0.1, 0}),
+                                 constant({-1}));
     EXPECT_GE(xs[2], 0);
     EXPECT_GE(xs[3], 0);
     (void)slow;
@@ -125,7 +129,8 @@ TEST(AcrobotBalancing, StartFailureRewardAndTimeout) {
   EXPECT_EQ(r, 1);
   task->evaluate(s, constant({0}), constant({M_PI + 0.3, 0, 0, 0, 0}), &r);
   EXPECT_EQ(r, 0);
-  EXPECT_TRUE(provided(*tree, "environment/task/observation_max").isApprox(constant({M_PI + d12, d12, 0.6, 1.1})));
+  EXPECT_TRUE(provided(*tree, "environment/task/observation_max")
+                  .isApprox(constant({M_PI + d12, d12, 0.6, 1.1})));
 }
 
 TEST(AcrobotRegulator, NormalizedAnglesInObservationAndReward) {

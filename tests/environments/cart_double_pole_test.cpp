@@ -14,8 +14,14 @@ struct H {
 H constants() {
   const double m = 0.5, m1 = 0.5, m2 = 0.5, l1 = 0.3, l2 = 0.3, L1 = 0.6, L2 = 0.6, g = 9.82;
   const double J1 = m1 * L1 * L1 / 3, J2 = m2 * L2 * L2 / 3;
-  return {m + m1 + m2, m1 * l1 + m2 * L1, m2 * l2, m1 * l1 * l1 + m2 * L1 * L1 + J1, m2 * l2 * L1,
-          m2 * l2 * l2 + J2, (m1 * l1 + m2 * L1) * g, m2 * l2 * g};
+  return {m + m1 + m2,
+          m1 * l1 + m2 * L1,
+          m2 * l2,
+          m1 * l1 * l1 + m2 * L1 * L1 + J1,
+          m2 * l2 * L1,
+          m2 * l2 * l2 + J2,
+          (m1 * l1 + m2 * L1) * g,
+          m2 * l2 * g};
 }
 
 Eigen::Matrix3d mass(const H& h, const Vector& s) {
@@ -44,9 +50,10 @@ TEST(CartDoublePoleDynamics, DerivativeMatchesLagrangianAtAChosenState) {
   const H h = constants();
   const double t1 = s[1], t2 = s[2], w1 = s[4], w2 = s[5];
   Eigen::Matrix3d C;
-  C << 0, -h.h2 * w1 * std::sin(t1), -h.h3 * w2 * std::sin(t2), 0, 0, h.h5 * w2 * std::sin(t1 - t2), 0,
-      -h.h5 * w1 * std::sin(t1 - t2), 0;
-  const Eigen::Vector3d G(0, -h.h7 * std::sin(t1), -h.h8 * std::sin(t2)), U(f, 0, 0), qd(s[3], w1, w2);
+  C << 0, -h.h2 * w1 * std::sin(t1), -h.h3 * w2 * std::sin(t2), 0, 0, h.h5 * w2 * std::sin(t1 - t2),
+      0, -h.h5 * w1 * std::sin(t1 - t2), 0;
+  const Eigen::Vector3d G(0, -h.h7 * std::sin(t1), -h.h8 * std::sin(t2)), U(f, 0, 0),
+      qd(s[3], w1, w2);
   const Eigen::Vector3d acc = mass(h, s).inverse() * (U - C * qd - G);
   EXPECT_NEAR(xd[0], 0.5, 1e-15);
   EXPECT_NEAR(xd[1], -1.0, 1e-15);
@@ -114,7 +121,8 @@ TEST(CartDoublePoleBalancing, StartFailureReward) {
 TEST(CartDoublePole, TimeoutOf4Point99GivesHundredSteps) {
   // The regulator never fails, so the episode length is set by the integrated time alone.
   auto tree = build(modeled(dynamical("dynamics/cart_double_pole"),
-                            "    type: task/cart_double_pole/regulator\n    timeout: 4.99\n"), 1);
+                            "    type: task/cart_double_pole/regulator\n    timeout: 4.99\n"),
+                    1);
   EpisodeResult r = run_episode(tree->get<Environment>("environment"), 1,
                                 [](const Observation&) { return constant({0}); });
   EXPECT_EQ(r.steps, 100);

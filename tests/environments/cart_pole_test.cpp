@@ -67,7 +67,8 @@ TEST(CartPoleDynamics, ControlStepIsFiveRk4StepsOfTheEquations) {
   std::vector<double> ref = to_std(s);
   for (int k = 0; k < 20; ++k) {
     EXPECT_DOUBLE_EQ(model->step(s, constant({5.0}), &next), 0.05);
-    for (int i = 0; i < 5; ++i) ref = rk4_step([](const std::vector<double>& x) { return cart_pole(x, 5.0); }, ref, 0.01);
+    for (int i = 0; i < 5; ++i)
+      ref = rk4_step([](const std::vector<double>& x) { return cart_pole(x, 5.0); }, ref, 0.01);
     s = next;
   }
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(s[i], ref[i], 1e-10) << i;
@@ -160,8 +161,10 @@ TEST(CartPoleSwingup, ObservationRewardAndTermination) {
 
 TEST(CartPoleSwingup, ProvidedRanges) {
   auto tree = build(modeled(dynamical("dynamics/cart_pole"), kSwingup));
-  EXPECT_TRUE(provided(*tree, "environment/task/observation_min").isApprox(constant({-2.4, 0, -10, -5 * M_PI})));
-  EXPECT_TRUE(provided(*tree, "environment/task/observation_max").isApprox(constant({2.4, 2 * M_PI, 10, 5 * M_PI})));
+  EXPECT_TRUE(provided(*tree, "environment/task/observation_min")
+                  .isApprox(constant({-2.4, 0, -10, -5 * M_PI})));
+  EXPECT_TRUE(provided(*tree, "environment/task/observation_max")
+                  .isApprox(constant({2.4, 2 * M_PI, 10, 5 * M_PI})));
   EXPECT_EQ(provided(*tree, "environment/task/action_min")[0], -15);
   EXPECT_EQ(provided(*tree, "environment/task/action_max")[0], 15);
   EXPECT_EQ(provided(*tree, "environment/task/observation_dims")[0], 4);
@@ -176,7 +179,8 @@ TEST(CartPoleSwingup, NonFailingEpisodeHas200Steps) {
 }
 
 TEST(CartPoleBalancing, StartRewardAndFailure) {
-  auto tree = build(modeled(dynamical("dynamics/cart_pole"), "    type: task/cart_pole/balancing\n"), 7);
+  auto tree =
+      build(modeled(dynamical("dynamics/cart_pole"), "    type: task/cart_pole/balancing\n"), 7);
   auto* task = tree->get<Task>("environment/task");
   Vector s;
   for (int test : {0, 1, 2}) {
@@ -203,8 +207,9 @@ TEST(CartPoleBalancing, StartRewardAndFailure) {
   EXPECT_NEAR(r, 1 - 1.1 / (2.4 + limit), 1e-12);
   task->evaluate(constant({0, 0, 0, 0, 0}), constant({0}), constant({0, 0.3, 0, 0, 0.05}), &r);
   EXPECT_EQ(r, 0);
-  EpisodeResult e = run_episode(tree->get<Environment>("environment"), 1,
-                                [](const Observation& o) { return constant({o.v[1] > 0 ? 15.0 : -15.0}); });
+  EpisodeResult e = run_episode(tree->get<Environment>("environment"), 1, [](const Observation& o) {
+    return constant({o.v[1] > 0 ? 15.0 : -15.0});
+  });
   EXPECT_GT(e.steps, 0);
 }
 
@@ -219,15 +224,18 @@ TEST(CartPoleRegulator, ConstantForceFromTiltedStartGivesTheReferenceReturn) {
 }
 
 TEST(CartPoleRegulator, Defaults) {
-  auto tree = build(modeled(dynamical("dynamics/cart_pole"), "    type: task/cart_pole/regulator\n"));
+  auto tree =
+      build(modeled(dynamical("dynamics/cart_pole"), "    type: task/cart_pole/regulator\n"));
   const Configuration& c = tree->get<Task>("environment/task")->configuration();
   EXPECT_TRUE(c.get<Vector>("stddev").isApprox(constant({0.1, 0.1, 0, 0})));
   EXPECT_TRUE(c.get<Vector>("q").isApprox(constant({1, 1, 0, 0})));
   EXPECT_DOUBLE_EQ(c.get<double>("timeout"), 9.99);
-  EXPECT_TRUE(provided(*tree, "environment/task/observation_max").isApprox(constant({2.4, M_PI, 10, 5 * M_PI})));
-  EXPECT_NE(build_error(modeled(dynamical("dynamics/cart_pole"),
-                                "    type: task/cart_pole/regulator\n    start: [0, 0]\n    stddev: [0, 0]\n"
-                                "    q: [1, 1]\n    goal: [0, 0]\n")),
+  EXPECT_TRUE(provided(*tree, "environment/task/observation_max")
+                  .isApprox(constant({2.4, M_PI, 10, 5 * M_PI})));
+  EXPECT_NE(build_error(modeled(
+                dynamical("dynamics/cart_pole"),
+                "    type: task/cart_pole/regulator\n    start: [0, 0]\n    stddev: [0, 0]\n"
+                "    q: [1, 1]\n    goal: [0, 0]\n")),
             "");
 }
 

@@ -8,9 +8,11 @@
 namespace grl::testing {
 namespace {
 
-std::string walker(const std::string& task = "task/compass_walker/walk", const std::string& extra = "") {
+std::string walker(const std::string& task = "task/compass_walker/walk",
+                   const std::string& extra = "") {
   return "environment:\n  type: environment/modeled\n  model:\n    type: model/compass_walker\n"
-         "  task:\n    type: " + task + "\n" + extra;
+         "  task:\n    type: " +
+         task + "\n" + extra;
 }
 
 // theta'' = sin(theta - g); phi'' = sin(phi) (theta'^2 - cos(theta - g)) + theta'' + u, on
@@ -28,7 +30,8 @@ TEST(CompassWalkerModel, ControlStepIsTwentyRk4StepsWithoutAStrike) {
   Vector next;
   EXPECT_NEAR(model->step(s, constant({0.3}), &next), 0.2, 1e-15);
   std::vector<double> x = {s[0], s[1], s[2], s[3]};
-  for (int i = 0; i < 20; ++i) x = rk4_step([](const std::vector<double>& v) { return walker_deriv(v, 0.3); }, x, 0.01);
+  for (int i = 0; i < 20; ++i)
+    x = rk4_step([](const std::vector<double>& v) { return walker_deriv(v, 0.3); }, x, 0.01);
   EXPECT_NEAR(next[0], x[0], 1e-13);
   EXPECT_NEAR(next[1], x[1], 1e-13);
   EXPECT_NEAR(next[2], x[2], 1e-13);
@@ -72,7 +75,8 @@ TEST(CompassWalkerWalk, PassiveGaitWalksThe1001StepTestEpisode) {
   EXPECT_EQ(steps, 1001);
   EXPECT_GT(strikes, 40);
   // The nominal start is on the period-one gait: every step has the same length, 2 sin(0.153).
-  for (size_t k = 1; k < distances.size(); ++k) EXPECT_NEAR(distances[k], 2 * std::sin(0.1534), 2e-3);
+  for (size_t k = 1; k < distances.size(); ++k)
+    EXPECT_NEAR(distances[k], 2 * std::sin(0.1534), 2e-3);
   EpisodeResult e = run_episode(env, 1, [](const Observation&) { return constant({0}); });
   EXPECT_EQ(e.steps, 1001);
   EXPECT_NEAR(e.reward, reward_sum, 1e-9);
@@ -126,8 +130,10 @@ TEST(CompassWalkerWalk, StepsOptionEndsAtTheFirstHeelStrike) {
 }
 
 TEST(CompassWalkerVref, VelocityTrackingRewardAndControlCost) {
-  auto tree = build(walker("task/compass_walker/vref") + "other:\n  type: environment/modeled\n"
-                    "  model:\n    type: model/compass_walker\n  task:\n    type: task/compass_walker/vrefu\n");
+  auto tree = build(
+      walker("task/compass_walker/vref") +
+      "other:\n  type: environment/modeled\n"
+      "  model:\n    type: model/compass_walker\n  task:\n    type: task/compass_walker/vrefu\n");
   auto* vref = tree->get<Task>("environment/task");
   auto* vrefu = tree->get<Task>("other/task");
   Vector s;
@@ -150,7 +156,8 @@ TEST(CompassWalkerSandbox, MatchesTheModeledWalkerAndAveragesVelocity) {
       "sandbox:\n  type: environment/sandbox\n  model:\n    type: sandbox_model/compass_walker\n"
       "  task:\n    type: task/compass_walker/walk\n"
       "average:\n  type: environment/sandbox\n  model:\n    type: sandbox_model/compass_walker\n"
-      "    use_avg_velocity: 1\n  task:\n    type: task/compass_walker/walk\n    observe: [1, 1, 1, 1, 1, 1, 0]\n";
+      "    use_avg_velocity: 1\n  task:\n    type: task/compass_walker/walk\n    observe: [1, 1, "
+      "1, 1, 1, 1, 0]\n";
   auto tree = build(walker() + sandbox);
   auto* modeled_env = tree->get<Environment>("environment");
   auto* sandbox_env = tree->get<Environment>("sandbox");

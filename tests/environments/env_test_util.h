@@ -26,14 +26,17 @@ inline std::vector<double> rk4_step(const Deriv& f, const std::vector<double>& x
   const std::vector<double> k1 = f(x), k2 = f(axpy(x, k1, h / 2)), k3 = f(axpy(x, k2, h / 2)),
                             k4 = f(axpy(x, k3, h));
   std::vector<double> r(x.size());
-  for (size_t i = 0; i < x.size(); ++i) r[i] = x[i] + h * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) / 6;
+  for (size_t i = 0; i < x.size(); ++i)
+    r[i] = x[i] + h * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) / 6;
   return r;
 }
 
 inline Vector to_vector(const std::vector<double>& v) {
   return Eigen::Map<const Vector>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
-inline std::vector<double> to_std(const Vector& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+inline std::vector<double> to_std(const Vector& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 // A YAML document with a top-level `environment: {type: environment/modeled, ...}`.
 inline std::string modeled(const std::string& model, const std::string& task) {
@@ -41,8 +44,8 @@ inline std::string modeled(const std::string& model, const std::string& task) {
 }
 inline std::string dynamical(const std::string& dynamics, double step = 0.05, int substeps = 5) {
   return "    type: model/dynamical\n    control_step: " + std::to_string(step) +
-         "\n    integration_steps: " + std::to_string(substeps) + "\n    dynamics:\n      type: " +
-         dynamics + "\n";
+         "\n    integration_steps: " + std::to_string(substeps) +
+         "\n    dynamics:\n      type: " + dynamics + "\n";
 }
 
 // Derivative of the dynamics at `state` through the component.
@@ -91,7 +94,8 @@ inline Vector provided(const ConfigTree& tree, const std::string& path) {
   if (v == nullptr) return Vector();
   if (const Vector* vec = std::get_if<Vector>(v)) return *vec;
   if (const double* d = std::get_if<double>(v)) return Vector::Constant(1, *d);
-  if (const int64_t* i = std::get_if<int64_t>(v)) return Vector::Constant(1, static_cast<double>(*i));
+  if (const int64_t* i = std::get_if<int64_t>(v))
+    return Vector::Constant(1, static_cast<double>(*i));
   ADD_FAILURE() << path << " is not numeric";
   return Vector();
 }

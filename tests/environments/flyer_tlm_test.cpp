@@ -8,7 +8,8 @@ namespace {
 
 std::string flyer(const std::string& task_extra = "", const std::string& dyn_extra = "") {
   return "environment:\n  type: environment/modeled\n  model:\n    type: model/dynamical\n"
-         "    control_step: 0.05\n    integration_steps: 5\n    dynamics:\n      type: dynamics/flyer2d\n" +
+         "    control_step: 0.05\n    integration_steps: 5\n    dynamics:\n      type: "
+         "dynamics/flyer2d\n" +
          dyn_extra + "  task:\n    type: task/flyer2d/regulator\n" + task_extra;
 }
 
@@ -32,10 +33,12 @@ TEST(Flyer2dDynamics, WallsAndObstacleBlockMotion) {
   const Vector wall = derivative(*dyn, constant({1.01, 0, -0.5, 1, 0, 0, 0}), constant({0, 0}));
   EXPECT_EQ(wall[0], 0);
   EXPECT_EQ(wall[3], 0);  // tilted left: thrust pushes outward (+x) and is cut
-  const Vector under = derivative(*dyn, constant({0, -0.25, 0, 0, 0.5, 0, 0}), constant({0.5, 0.5}));
+  const Vector under =
+      derivative(*dyn, constant({0, -0.25, 0, 0, 0.5, 0, 0}), constant({0.5, 0.5}));
   EXPECT_EQ(under[1], 0);
   EXPECT_EQ(under[4], 0);
-  const Vector beside = derivative(*dyn, constant({0.2, -0.25, 0, 0, 0.5, 0, 0}), constant({0.5, 0.5}));
+  const Vector beside =
+      derivative(*dyn, constant({0.2, -0.25, 0, 0, 0.5, 0, 0}), constant({0.5, 0.5}));
   EXPECT_EQ(beside[1], 0.5);
   EXPECT_GT(beside[4], 0);
 }
@@ -62,7 +65,9 @@ TEST(Flyer2dRegulator, SixtyStepsRangesAndReward) {
   auto tree = build(flyer("    action_range: 0.2\n"));
   auto* env = tree->get<Environment>("environment");
   // Hover: u1 + u2 = -0.019 cancels the 0.019 N excess of the 1 N base thrust over m g.
-  EpisodeResult r = run_episode(env, 1, [](const Observation&) { return constant({-0.0095, -0.0095}); });
+  EpisodeResult r = run_episode(env, 1, [](const Observation&) {
+    return constant({-0.0095, -0.0095});
+  });
   EXPECT_EQ(r.steps, 60);
   EXPECT_EQ(r.terminal, kTimeout);
   EXPECT_NEAR(provided(*tree, "environment/task/action_max")[0], 0.1, 1e-15);
@@ -85,7 +90,8 @@ std::string tlm(const std::string& task) {
 }
 
 std::vector<double> tlm_deriv(const std::vector<double>& s, double t1, double t2) {
-  const double l = 0.4, m1 = 1.25, m2 = 0.8, I1 = 0.066, I2 = 0.043, c1 = 0.2, c2 = 0.2, b1 = 0.08, b2 = 0.02;
+  const double l = 0.4, m1 = 1.25, m2 = 0.8, I1 = 0.066, I2 = 0.043, c1 = 0.2, c2 = 0.2, b1 = 0.08,
+               b2 = 0.02;
   const double p1 = m1 * c1 * c1 + m2 * l * l + I1, p2 = m2 * c2 * c2 + I2, p3 = m2 * l * c2;
   const double a2 = s[1], w1 = s[2], w2 = s[3];
   const double M11 = p1 + p2 + 2 * p3 * std::cos(a2), M12 = p2 + p3 * std::cos(a2), M22 = p2;
@@ -129,7 +135,8 @@ TEST(TlmDynamics, EnergyDecreasesByTheDampingWork) {
     const double p1 = 0.08 * next[2] * next[2] + 0.02 * next[3] * next[3];
     // Simpson on the midpoint by a half step of the independent integrator.
     std::vector<double> mid = to_std(s);
-    for (int i = 0; i < 5; ++i) mid = rk4_step([](const std::vector<double>& x) { return tlm_deriv(x, 0, 0); }, mid, 0.005);
+    for (int i = 0; i < 5; ++i)
+      mid = rk4_step([](const std::vector<double>& x) { return tlm_deriv(x, 0, 0); }, mid, 0.005);
     const double pm = 0.08 * mid[2] * mid[2] + 0.02 * mid[3] * mid[3];
     work += 0.05 / 6 * (p0 + 4 * pm + p1);
     s = next;

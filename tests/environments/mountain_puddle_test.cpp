@@ -13,14 +13,15 @@ std::string mountain(const std::string& dyn_extra = "") {
   return std::string(kMap) +
          "environment:\n  type: environment/modeled\n  model:\n    type: model/dynamical\n"
          "    control_step: 0.05\n    integration_steps: 5\n    dynamics:\n"
-         "      type: dynamics/mountain\n      map: map\n" + dyn_extra +
-         "  task:\n    type: task/mountain/regulator\n";
+         "      type: dynamics/mountain\n      map: map\n" +
+         dyn_extra + "  task:\n    type: task/mountain/regulator\n";
 }
 
 std::string puddle(const std::string& extra = "") {
   return std::string(kMap) +
-         "environment:\n  type: environment/modeled\n  model:\n    type: model/puddle\n    map: map\n" + extra +
-         "  task:\n    type: task/puddle/regulator\n    map: map\n";
+         "environment:\n  type: environment/modeled\n  model:\n    type: model/puddle\n    map: "
+         "map\n" +
+         extra + "  task:\n    type: task/puddle/regulator\n    map: map\n";
 }
 
 TEST(MountainDynamics, DerivativeFollowsTheSlopeOfTheMap) {
@@ -51,14 +52,16 @@ TEST(MountainDynamics, WallsAreStiffSprings) {
 
 TEST(MountainRegulator, EpisodeHas400StepsAndDefaults) {
   auto tree = build(mountain());
-  EpisodeResult r = run_episode(tree->get<Environment>("environment"), 1,
-                                [](const Observation&) { return constant({0.3, -0.2}); });
+  EpisodeResult r = run_episode(tree->get<Environment>("environment"), 1, [](const Observation&) {
+    return constant({0.3, -0.2});
+  });
   EXPECT_EQ(r.steps, 400);
   EXPECT_EQ(r.terminal, kTimeout);
   const Configuration& c = tree->get<Task>("environment/task")->configuration();
   EXPECT_TRUE(c.get<Vector>("goal").isApprox(constant({0.9, 0.9, 0, 0})));
   EXPECT_TRUE(c.get<Vector>("r").isApprox(constant({0.01, 0.01})));
-  EXPECT_TRUE(provided(*tree, "environment/task/observation_min").isApprox(constant({0, 0, -2, -2})));
+  EXPECT_TRUE(
+      provided(*tree, "environment/task/observation_min").isApprox(constant({0, 0, -2, -2})));
   Vector s;
   tree->get<Task>("environment/task")->start(1, &s);
   EXPECT_TRUE(s.isApprox(constant({0.1, 0.1, 0, 0, 0})));
@@ -68,8 +71,9 @@ TEST(MountainRegulator, TimeoutOfTenSecondsGives201Steps) {
   std::string y = mountain();
   y += "    timeout: 10\n";
   auto tree = build(y);
-  EpisodeResult r = run_episode(tree->get<Environment>("environment"), 1,
-                                [](const Observation&) { return constant({0, 0}); });
+  EpisodeResult r = run_episode(tree->get<Environment>("environment"), 1, [](const Observation&) {
+    return constant({0, 0});
+  });
   EXPECT_EQ(r.steps, 201);
 }
 
@@ -120,8 +124,9 @@ TEST(PuddleRegulator, PenaltyOnThePreviousStateAnd400Steps) {
   task->evaluate(s, constant({0.5, 0}), constant({0.9, 0.9, 0, 0, 0.05}), &r);
   const double reg = -0.5 * (0.36 + 0.25) - 0.5 * 0.01 * 0.25;
   EXPECT_NEAR(r, reg - 2 * map->height(0.3, 0.4), 1e-12);
-  EpisodeResult e = run_episode(tree->get<Environment>("environment"), 1,
-                                [](const Observation&) { return constant({0.1, 0.1}); });
+  EpisodeResult e = run_episode(tree->get<Environment>("environment"), 1, [](const Observation&) {
+    return constant({0.1, 0.1});
+  });
   EXPECT_EQ(e.steps, 400);
 }
 

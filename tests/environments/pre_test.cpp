@@ -12,9 +12,10 @@ const char* kInner =
     "    task:\n      type: task/windy/movement\n";
 
 TEST(NoiseEnvironment, ZeroNoiseIsTransparentAndNoiseHasTheRequestedSpread) {
-  auto tree = build(std::string("plain:\n  type: environment/pre/noise\n") + kInner +
-                        "noisy:\n  type: environment/pre/noise\n  sensor_noise: [0.5, 0.1]\n" + kInner,
-                    3);
+  auto tree =
+      build(std::string("plain:\n  type: environment/pre/noise\n") + kInner +
+                "noisy:\n  type: environment/pre/noise\n  sensor_noise: [0.5, 0.1]\n" + kInner,
+            3);
   auto* plain = tree->get<Environment>("plain");
   auto* noisy = tree->get<Environment>("noisy");
   Observation obs;
@@ -31,12 +32,15 @@ TEST(NoiseEnvironment, ZeroNoiseIsTransparentAndNoiseHasTheRequestedSpread) {
   EXPECT_NEAR(sum0 / n, 0, 0.05);
   EXPECT_NEAR(std::sqrt(sq0 / n), 0.5, 0.03);
   EXPECT_NEAR(std::sqrt(sq1 / n), 0.1, 0.006);
-  EXPECT_NE(build_error(std::string("bad:\n  type: environment/pre/noise\n  sensor_noise: [-1]\n") + kInner), "");
+  EXPECT_NE(build_error(std::string("bad:\n  type: environment/pre/noise\n  sensor_noise: [-1]\n") +
+                        kInner),
+            "");
 }
 
 TEST(NoiseEnvironment, ActuatorNoiseChangesTheAppliedAction) {
   // Windy truncates the action: with action 2.5 (right) and noise 10, some steps go elsewhere.
-  auto tree = build(std::string("noisy:\n  type: environment/pre/noise\n  actuator_noise: [10]\n") + kInner, 1);
+  auto tree = build(
+      std::string("noisy:\n  type: environment/pre/noise\n  actuator_noise: [10]\n") + kInner, 1);
   auto* env = tree->get<Environment>("noisy");
   Observation obs;
   int not_right = 0;

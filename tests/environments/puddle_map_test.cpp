@@ -1,10 +1,11 @@
 // mapping/puddle: the 48-bit generator against the C library's drand48, the map against an
 // independent generation, and the interpolated lookup (environment facts, section 5).
+#include "grl/environments/puddle_map.h"
+
 #include <cmath>
 #include <cstdlib>
 
 #include "environments/env_test_util.h"
-#include "grl/environments/puddle_map.h"
 
 namespace grl::testing {
 namespace {
@@ -57,13 +58,15 @@ TEST(PuddleMap, EqualsAnIndependentGenerationFromTheSameSeed) {
   const auto* map = tree->get<PuddleMap>("map");
   const std::vector<double> want = reference_map(4, 0.05, 3);
   for (int i = 0; i < 65; ++i)
-    for (int j = 0; j < 65; ++j) ASSERT_NEAR(map->cell(i, j), want[i * 65 + j], 1e-12) << i << "," << j;
+    for (int j = 0; j < 65; ++j)
+      ASSERT_NEAR(map->cell(i, j), want[i * 65 + j], 1e-12) << i << "," << j;
 }
 
 TEST(PuddleMap, RangeSeedsAndInterpolation) {
-  auto tree = build("a:\n  type: mapping/puddle\n  seed: 3\n  smoothing: 0.08\n  steepness: 2\n"
-                    "b:\n  type: mapping/puddle\n  seed: 3\n  smoothing: 0.08\n  steepness: 2\n"
-                    "c:\n  type: mapping/puddle\n  seed: 5\n  smoothing: 0.08\n  steepness: 2\n");
+  auto tree = build(
+      "a:\n  type: mapping/puddle\n  seed: 3\n  smoothing: 0.08\n  steepness: 2\n"
+      "b:\n  type: mapping/puddle\n  seed: 3\n  smoothing: 0.08\n  steepness: 2\n"
+      "c:\n  type: mapping/puddle\n  seed: 5\n  smoothing: 0.08\n  steepness: 2\n");
   auto* a = tree->get<PuddleMap>("a");
   const auto* b = tree->get<PuddleMap>("b");
   const auto* c = tree->get<PuddleMap>("c");
@@ -81,7 +84,8 @@ TEST(PuddleMap, RangeSeedsAndInterpolation) {
   // Grid points, bilinear interpolation (rows are y, columns x), clamping outside the square.
   EXPECT_DOUBLE_EQ(a->height(10 / 64.0, 20 / 64.0), a->cell(20, 10));
   const double mid = a->height(10.5 / 64, 20.25 / 64);
-  const double want = 0.75 * 0.5 * (a->cell(20, 10) + a->cell(20, 11)) + 0.25 * 0.5 * (a->cell(21, 10) + a->cell(21, 11));
+  const double want = 0.75 * 0.5 * (a->cell(20, 10) + a->cell(20, 11)) +
+                      0.25 * 0.5 * (a->cell(21, 10) + a->cell(21, 11));
   EXPECT_NEAR(mid, want, 1e-12);
   EXPECT_DOUBLE_EQ(a->height(1, 1), a->cell(64, 64));
   EXPECT_DOUBLE_EQ(a->height(-0.5, 0), a->cell(0, 0));

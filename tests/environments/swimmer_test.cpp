@@ -11,7 +11,8 @@ namespace {
 // The facts' formulas written with whole matrices (the component uses element loops).
 Vector swimmer(const Vector& x, const Vector& u, int d) {
   const double k1 = 7.5, k2 = 0.3;
-  Vector m = Vector::Ones(d), l = Vector::Ones(d), I = (m.array() * l.array().square() / 12).matrix();
+  Vector m = Vector::Ones(d), l = Vector::Ones(d),
+         I = (m.array() * l.array().square() / 12).matrix();
   Matrix Q = -Matrix::Identity(d, d), A = Matrix::Identity(d, d);
   for (int i = 0; i + 1 < d; ++i) Q(i, i + 1) = A(i, i + 1) = 1;
   Q.row(d - 1) = m.transpose();
@@ -34,9 +35,10 @@ Vector swimmer(const Vector& x, const Vector& u, int d) {
   const Matrix Y = D(c) * G * D(-s) + D(s) * G * D(c);
   const Vector E1 = (X * D(w) + D(w) * Y) * w;
   const Matrix E3 = D(I) + D(s) * G * D(s) + D(c) * G * D(c);
-  const Vector E2 = -k1 * ((D(-s) * P.transpose() * D(-s) + D(c) * P.transpose() * D(c)) * D(l)) * Vn -
-                    k1 * (l.array().cube() * w.array()).matrix() / 12 -
-                    k2 * ((D(-s) * P.transpose() * D(c) + D(c) * P.transpose() * D(s)) * D(l)) * Vt;
+  const Vector E2 =
+      -k1 * ((D(-s) * P.transpose() * D(-s) + D(c) * P.transpose() * D(c)) * D(l)) * Vn -
+      k1 * (l.array().cube() * w.array()).matrix() / 12 -
+      k2 * ((D(-s) * P.transpose() * D(c) + D(c) * P.transpose() * D(s)) * D(l)) * Vt;
   const Vector acc = E3.inverse() * (E1 + E2 + U * u);
   Vector xd(2 * d + 5);
   xd << x[d + 2], x[d + 3], w, ax, ay, acc, 1;
@@ -45,9 +47,13 @@ Vector swimmer(const Vector& x, const Vector& u, int d) {
 
 std::string yaml(int d, const std::string& task_extra = "") {
   return "environment:\n  type: environment/modeled\n  model:\n    type: model/dynamical\n"
-         "    control_step: 0.05\n    integration_steps: 5\n    dynamics:\n      type: dynamics/swimmer\n"
-         "      segments: " + std::to_string(d) + "\n  task:\n    type: task/swimmer/reaching\n"
-         "    segments: " + std::to_string(d) + "\n" + task_extra;
+         "    control_step: 0.05\n    integration_steps: 5\n    dynamics:\n      type: "
+         "dynamics/swimmer\n"
+         "      segments: " +
+         std::to_string(d) +
+         "\n  task:\n    type: task/swimmer/reaching\n"
+         "    segments: " +
+         std::to_string(d) + "\n" + task_extra;
 }
 
 TEST(SwimmerDynamics, DerivativeMatchesTheMatrixFormulas) {

@@ -16,12 +16,12 @@ TEST(Windy, MovesWindAndClipping) {
   auto* model = tree->get<Model>("environment/model");
   Vector next;
   EXPECT_EQ(model->step(constant({3, 3, 0}), constant({2}), &next), 1);  // right from column 3
-  EXPECT_TRUE(next.isApprox(constant({4, 4, 0})));                        // wind of column 3 (1)
+  EXPECT_TRUE(next.isApprox(constant({4, 4, 0})));                       // wind of column 3 (1)
   model->step(constant({6, 3, 0}), constant({3.7}), &next);              // 3.7 acts as 3 (left)
-  EXPECT_TRUE(next.isApprox(constant({5, 5, 0})));                        // wind of column 6 (2)
+  EXPECT_TRUE(next.isApprox(constant({5, 5, 0})));                       // wind of column 6 (2)
   model->step(constant({7, 6, 0}), constant({0}), &next);                // up, clipped at the top
   EXPECT_TRUE(next.isApprox(constant({7, 6, 0})));
-  model->step(constant({0, 0, 0}), constant({1}), &next);                // down and left clipped
+  model->step(constant({0, 0, 0}), constant({1}), &next);  // down and left clipped
   EXPECT_TRUE(next.isApprox(constant({0, 0, 0})));
   model->step(constant({9, 2, 0}), constant({2}), &next);
   EXPECT_TRUE(next.isApprox(constant({9, 2, 0})));
@@ -33,7 +33,8 @@ TEST(Windy, ShortestPathTakes15StepsWithReward15Negative) {
   // An optimal route (Sutton & Barto): 9 right, 4 down, 2 left.
   const int plan[] = {2, 2, 2, 2, 2, 2, 2, 2, 2, 1, 1, 1, 1, 3, 3};
   int k = 0;
-  EpisodeResult r = run_episode(env, 0, [&](const Observation&) { return constant({double(plan[k++])}); }, 15);
+  EpisodeResult r = run_episode(
+      env, 0, [&](const Observation&) { return constant({double(plan[k++])}); }, 15);
   EXPECT_EQ(r.steps, 15);
   EXPECT_EQ(r.terminal, kAbsorbing);
   EXPECT_EQ(r.reward, -15);
@@ -45,7 +46,8 @@ TEST(Windy, ShortestPathTakes15StepsWithReward15Negative) {
   EXPECT_TRUE(provided(*tree, "environment/task/observation_max").isApprox(constant({9, 6})));
 }
 
-std::string pinball(const std::string& task = "task/pinball/movement", const std::string& extra = "") {
+std::string pinball(const std::string& task = "task/pinball/movement",
+                    const std::string& extra = "") {
   return "environment:\n  type: environment/modeled\n  model:\n    type: model/pinball\n" + extra +
          "  task:\n    type: " + task + "\n";
 }
@@ -110,8 +112,9 @@ TEST(PinballMovement, StartGoalAndTimeout) {
   EXPECT_EQ(r, 100);
   task->evaluate(s, constant({0, 0}), constant({0.5, 0.9, 0, 0, 1}), &r);
   EXPECT_EQ(r, -1);
-  EpisodeResult e = run_episode(tree->get<Environment>("environment"), 1,
-                                [](const Observation&) { return constant({0, 0}); });
+  EpisodeResult e = run_episode(tree->get<Environment>("environment"), 1, [](const Observation&) {
+    return constant({0, 0});
+  });
   // Time is accumulated by adding 0.05 per step: after 200 steps it is 10.000000000000007 > 10.
   EXPECT_EQ(e.steps, 200);
 }

@@ -1,13 +1,14 @@
-// cfg/cart_double_pole/sarsa.yaml: learning this task takes longer than the test budget, so the sample is built and
-// run for a few episodes (learning and greedy test episodes) and must give finite returns in the
-// task's reward range.
+// cfg/cart_double_pole/sarsa.yaml: learning this task takes longer than the test budget, so the
+// sample is built and run for a few episodes (learning and greedy test episodes) and must give
+// finite returns in the task's reward range.
 #include "learning/env_sample_util.h"
 
 namespace grl::testing {
 namespace {
 
 TEST(LearningCartDoublePole, SampleConfigurationRuns) {
-  const Vector curve = run_sample("cfg/cart_double_pole/sarsa.yaml", 0, {{"experiment/trials", "22"}});
+  const Vector curve =
+      run_sample("cfg/cart_double_pole/sarsa.yaml", 0, {{"experiment/trials", "22"}});
   ASSERT_EQ(curve.size(), 2);
   EXPECT_TRUE(curve.allFinite());
   EXPECT_GE(curve.minCoeff(), 0);

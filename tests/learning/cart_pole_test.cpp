@@ -6,11 +6,12 @@ namespace grl::testing {
 namespace {
 
 TEST(LearningCartPole, SarsaBalancesThePole) {
-  const Vector curve = run_sample("cfg/cart_pole/sarsa_balancing.yaml", 0, {{"experiment/trials", "990"}});
+  const Vector curve =
+      run_sample("cfg/cart_pole/sarsa_balancing.yaml", 0, {{"experiment/trials", "990"}});
   ASSERT_EQ(curve.size(), 90);
   EXPECT_TRUE(curve.allFinite());
-  EXPECT_LT(curve.head(3).mean(), 40);        // a greedy start falls within a couple of seconds
-  EXPECT_GT(mean_tail(curve, 10), 120);       // of at most 200 (one per 0.05 s step)
+  EXPECT_LT(curve.head(3).mean(), 40);   // a greedy start falls within a couple of seconds
+  EXPECT_GT(mean_tail(curve, 10), 120);  // of at most 200 (one per 0.05 s step)
 }
 
 TEST(LearningCartPole, SwingupSampleRuns) {

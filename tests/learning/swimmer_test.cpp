@@ -1,6 +1,6 @@
-// cfg/swimmer/sarsa.yaml: learning this task takes longer than the test budget, so the sample is built and
-// run for a few episodes (learning and greedy test episodes) and must give finite returns in the
-// task's reward range.
+// cfg/swimmer/sarsa.yaml: learning this task takes longer than the test budget, so the sample is
+// built and run for a few episodes (learning and greedy test episodes) and must give finite returns
+// in the task's reward range.
 #include "learning/env_sample_util.h"
 
 namespace grl::testing {

@@ -28,7 +28,8 @@ std::string exporter_yaml(const std::string& file, const std::string& extra = ""
 TEST(CsvExporter, MeshupRoundTripThroughTheImporter) {
   const std::string dir = temp_dir("csv_roundtrip");
   auto tree = build(exporter_yaml(dir + "/log", "  style: meshup\n") +
-                    "importer:\n  type: importer/csv\n  file: " + dir + "/log-learn-0\n"
+                    "importer:\n  type: importer/csv\n  file: " + dir +
+                    "/log-learn-0\n"
                     "  fields: reward, observation\n");
   auto* ex = tree->get<Exporter>("exporter");
   ex->init({"observation", "action", "reward"});
@@ -39,7 +40,8 @@ TEST(CsvExporter, MeshupRoundTripThroughTheImporter) {
   const std::string text = read_file(dir + "/log-learn-0.csv");
   EXPECT_EQ(text.substr(0, text.find("DATA:")),
             "COLUMNS:\nobservation[0],\nobservation[1],\naction[0],\nreward[0]\n");
-  EXPECT_NE(text.find("   1.500000,   -2.250000,    3.000000,   -0.125000\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("   1.500000,   -2.250000,    3.000000,   -0.125000\n"), std::string::npos)
+      << text;
   auto* im = tree->get<Importer>("importer");
   im->open("");
   std::vector<Vector> row;
@@ -55,15 +57,18 @@ TEST(CsvExporter, MeshupRoundTripThroughTheImporter) {
 
 TEST(CsvExporter, HeaderStylesFieldSelectionAndNumbering) {
   const std::string dir = temp_dir("csv_styles");
-  auto tree = build("line:\n  type: exporter/csv\n  file: " + dir + "/line\n  fields: reward, observation\n"
-                    "none:\n  type: exporter/csv\n  file: " + dir + "/none\n  style: none\n  offset: 5\n");
+  auto tree = build("line:\n  type: exporter/csv\n  file: " + dir +
+                    "/line\n  fields: reward, observation\n"
+                    "none:\n  type: exporter/csv\n  file: " +
+                    dir + "/none\n  style: none\n  offset: 5\n");
   auto* line = tree->get<Exporter>("line");
   auto* none = tree->get<Exporter>("none");
   for (Exporter* e : {line, none}) e->init({"observation", "reward"});
   line->open("", false);
   line->write({vec({1, 2}), vec({3})});
   line->close();
-  EXPECT_EQ(read_file(dir + "/line-0.csv"), "reward[0], observation[0], observation[1]\n   3.000000,    1.000000,    2.000000\n");
+  EXPECT_EQ(read_file(dir + "/line-0.csv"),
+            "reward[0], observation[0], observation[1]\n   3.000000,    1.000000,    2.000000\n");
   none->open("test", false);
   none->write({vec({1, 2}), vec({3})});
   none->open("test", true);  // appending continues the same file
@@ -78,8 +83,10 @@ TEST(CsvExporter, HeaderStylesFieldSelectionAndNumbering) {
 
 TEST(CsvExporter, VariantFilterAndEnabledFlag) {
   const std::string dir = temp_dir("csv_variant");
-  auto tree = build("test_only:\n  type: exporter/csv\n  file: " + dir + "/t\n  variant: test\n"
-                    "off:\n  type: exporter/csv\n  file: " + dir + "/off\n  enabled: 0\n");
+  auto tree = build("test_only:\n  type: exporter/csv\n  file: " + dir +
+                    "/t\n  variant: test\n"
+                    "off:\n  type: exporter/csv\n  file: " +
+                    dir + "/off\n  enabled: 0\n");
   auto* t = tree->get<Exporter>("test_only");
   auto* off = tree->get<Exporter>("off");
   for (Exporter* e : {t, off}) e->init({"x"});
@@ -141,11 +148,19 @@ TEST(CsvImporter, ReadsEveryColumnWithoutAFieldListAndChecksHeaders) {
     std::ofstream(dir + "/meshup.csv") << "COLUMNS:\na[0],\nb[0]\nDATA:\n1, 2\n";
     std::ofstream(dir + "/bare.csv") << "4, 5\n";
   }
-  auto tree = build("plain:\n  type: importer/csv\n  file: " + dir + "/plain\n"
-                    "meshup:\n  type: importer/csv\n  file: " + dir + "/meshup\n"
-                    "bare:\n  type: importer/csv\n  file: " + dir + "/bare\n"
-                    "strict:\n  type: importer/csv\n  file: " + dir + "/plain\n  fields: a\n"
-                    "missing:\n  type: importer/csv\n  file: " + dir + "/meshup\n  fields: c\n");
+  auto tree = build("plain:\n  type: importer/csv\n  file: " + dir +
+                    "/plain\n"
+                    "meshup:\n  type: importer/csv\n  file: " +
+                    dir +
+                    "/meshup\n"
+                    "bare:\n  type: importer/csv\n  file: " +
+                    dir +
+                    "/bare\n"
+                    "strict:\n  type: importer/csv\n  file: " +
+                    dir +
+                    "/plain\n  fields: a\n"
+                    "missing:\n  type: importer/csv\n  file: " +
+                    dir + "/meshup\n  fields: c\n");
   std::vector<Vector> row;
   auto* plain = tree->get<Importer>("plain");
   plain->open("");
@@ -183,11 +198,16 @@ TEST(CsvImporter, StaticImportersTakeTheirFieldsFromTheUser) {
 
 TEST(CsvExporter, ModeledEnvironmentWritesEveryTransition) {
   const std::string dir = temp_dir("csv_env");
-  auto tree = build("environment:\n  type: environment/modeled\n  model:\n    type: model/windy\n"
-                    "  task:\n    type: task/windy/movement\n  exporter:\n    type: exporter/csv\n"
-                    "    file: " + dir + "/env\n    style: meshup\n    fields: state, action, reward, terminal\n"
-                    "importer:\n  type: importer/csv\n  file: " + dir + "/env-learn-0\n"
-                    "  fields: state, action, reward, terminal\n");
+  auto tree = build(
+      "environment:\n  type: environment/modeled\n  model:\n    type: model/windy\n"
+      "  task:\n    type: task/windy/movement\n  exporter:\n    type: exporter/csv\n"
+      "    file: " +
+      dir +
+      "/env\n    style: meshup\n    fields: state, action, reward, terminal\n"
+      "importer:\n  type: importer/csv\n  file: " +
+      dir +
+      "/env-learn-0\n"
+      "  fields: state, action, reward, terminal\n");
   auto* env = tree->get<Environment>("environment");
   Observation obs;
   for (int episode = 0; episode < 2; ++episode) {
