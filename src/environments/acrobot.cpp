@@ -45,13 +45,6 @@ class AcrobotDynamics : public Dynamics {
 
 GRL_REGISTER_TYPE(AcrobotDynamics, "dynamics/acrobot", "Acrobot dynamics");
 
-void require_state(const Vector& s, const std::string& path) {
-  if (s.size() != 5) {
-    throw NumericError(path,
-                       "expected a 5-element acrobot state, found " + std::to_string(s.size()));
-  }
-}
-
 class AcrobotBalancingTask : public Task {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
@@ -71,7 +64,7 @@ class AcrobotBalancingTask : public Task {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state(s, path());
+    require_state_size(s, 5, "acrobot", path());
     obs->v = s.head(4);
     *terminal = failed(s) ? kAbsorbing : (s[4] > kTimeout_ ? kTimeout : kContinue);
     obs->absorbing = *terminal == kAbsorbing;
@@ -117,7 +110,7 @@ class AcrobotRegulatorTask : public RegulatorTask {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state(s, path());
+    require_state_size(s, 5, "acrobot", path());
     normalize(s, &obs->v);
     obs->absorbing = false;
     *terminal = regulator_terminal(s);

@@ -59,13 +59,6 @@ class CartDoublePoleDynamics : public Dynamics {
 GRL_REGISTER_TYPE(CartDoublePoleDynamics, "dynamics/cart_double_pole",
                   "Cart-double-pole dynamics from Zhong and Rock");
 
-void require_state(const Vector& s, const std::string& path) {
-  if (s.size() != 7) {
-    throw NumericError(
-        path, "expected a 7-element cart-double-pole state, found " + std::to_string(s.size()));
-  }
-}
-
 class CartDoublePoleBalancingTask : public Task {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
@@ -85,7 +78,7 @@ class CartDoublePoleBalancingTask : public Task {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state(s, path());
+    require_state_size(s, 7, "cart-double-pole", path());
     obs->v = s.head(6);
     *terminal = failed(s) ? kAbsorbing : (s[6] > timeout_ ? kTimeout : kContinue);
     obs->absorbing = *terminal == kAbsorbing;
@@ -141,7 +134,7 @@ class CartDoublePoleSwingupTask : public Task {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state(s, path());
+    require_state_size(s, 7, "cart-double-pole", path());
     obs->v.resize(6);
     obs->v << s[0], wrap_positive(s[1] + M_PI), wrap_positive(s[2] + M_PI), s[3], s[4], s[5];
     *terminal = failed(s) ? kAbsorbing : (s[6] > timeout_ ? kTimeout : kContinue);

@@ -63,14 +63,6 @@ class CartPoleDynamics : public Dynamics {
 
 GRL_REGISTER_TYPE(CartPoleDynamics, "dynamics/cart_pole", "Cart-pole dynamics from Barto et al.");
 
-void require_state(const Vector& s, Eigen::Index n, const std::string& path) {
-  if (s.size() != n) {
-    throw NumericError(path, "expected a " + std::to_string(n) +
-                                 "-element state (with end stops), found " +
-                                 std::to_string(s.size()));
-  }
-}
-
 class CartPoleSwingupTask : public Task {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
@@ -106,7 +98,7 @@ class CartPoleSwingupTask : public Task {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state(s, 5, path());
+    require_state_size(s, 5, "cart-pole (with end stops)", path());
     obs->v.resize(4);
     obs->v << s[0], wrap_positive(s[1] + M_PI), s[2], s[3];
     if (end_stop_penalty_ && failed(s)) {
@@ -178,7 +170,7 @@ class CartPoleBalancingTask : public Task {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state(s, 5, path());
+    require_state_size(s, 5, "cart-pole (with end stops)", path());
     obs->v = s.head(4);
     if (failed(s)) {
       *terminal = kAbsorbing;

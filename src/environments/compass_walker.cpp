@@ -185,13 +185,6 @@ void configure_walker(Configuration& config, CompassWalkerSim* sim, const std::s
   sim->set(step, config.get<int>("integration_steps"), config.get<double>("slope_angle"));
 }
 
-void require_state(const Vector& s, const std::string& path) {
-  if (s.size() != kStateSize) {
-    throw NumericError(
-        path, "expected an 11-element compass walker state, found " + std::to_string(s.size()));
-  }
-}
-
 class CompassWalkerModel : public Model {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
@@ -200,7 +193,7 @@ class CompassWalkerModel : public Model {
   void configure(Configuration& config) override { configure_walker(config, &sim_, path()); }
 
   double step(const Vector& state, const Vector& actuation, Vector* next) override {
-    require_state(state, path());
+    require_state_size(state, kStateSize, "compass walker", path());
     sim_.step(state, actuation[0], next, false, nullptr);
     return sim_.control_step();
   }
@@ -240,7 +233,7 @@ class CompassWalkerSandboxModel : public SandboxModel {
   }
 
   void start(int test, const Vector& hint, Vector* state) override {
-    require_state(hint, path());
+    require_state_size(hint, kStateSize, "compass walker", path());
     state_ = hint;
     *state = state_;
     if (exporter_) {
@@ -349,7 +342,7 @@ class CompassWalkerTask : public Task {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state(s, path());
+    require_state_size(s, kStateSize, "compass walker", path());
     double full[7] = {
         s[kTheta],         s[kPhi] - 2 * s[kTheta], s[kThetaD],      s[kPhiD] - 2 * s[kThetaD],
         s[kStanceChanged], s[kHipVelocity],         s[kStepDistance]};

@@ -79,10 +79,7 @@ class Flyer2dRegulatorTask : public RegulatorTask {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    if (s.size() != 7) {
-      throw NumericError(path(),
-                         "expected a 7-element flyer2d state, found " + std::to_string(s.size()));
-    }
+    require_state_size(s, 7, "flyer2d", path());
     obs->v = s.head(6);
     obs->v[2] = wrap_centered(s[2]);
     obs->absorbing = false;

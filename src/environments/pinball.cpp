@@ -53,10 +53,7 @@ class PinballModel : public Model {
   }
 
   double step(const Vector& state, const Vector& a, Vector* next) override {
-    if (state.size() != 5) {
-      throw NumericError(
-          path(), "expected a 5-element pinball state, found " + std::to_string(state.size()));
-    }
+    require_state_size(state, 5, "pinball", path());
     *next = state;
     Vector& s = *next;
     const double h = control_step_ / steps_;

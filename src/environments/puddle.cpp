@@ -27,10 +27,7 @@ class PuddleModel : public Model {
   }
 
   double step(const Vector& state, const Vector& u, Vector* next) override {
-    if (state.size() != 5) {
-      throw NumericError(
-          path(), "expected a 5-element puddle state, found " + std::to_string(state.size()));
-    }
+    require_state_size(state, 5, "puddle", path());
     *next = state;
     Vector& s = *next;
     const double depth = map_->height(state[0], state[1]);

@@ -21,6 +21,14 @@ double upright_distance(double angle) {
   return a;
 }
 
+void require_state_size(const Vector& state, Eigen::Index n, const char* system,
+                        const std::string& path) {
+  if (state.size() != n) {
+    throw NumericError(path, "expected a " + std::to_string(n) + "-element " + system +
+                                 " state, found " + std::to_string(state.size()) + " elements");
+  }
+}
+
 void RegulatorTask::request(const std::string& role, ConfigurationRequest* config) {
   config->push_back(CRP::Vec("start", "Starting state", Vector()));
   config->push_back(CRP::Vec("goal", "Goal state", Vector()));

@@ -39,13 +39,6 @@ class TlmDynamics : public Dynamics {
 
 GRL_REGISTER_TYPE(TlmDynamics, "dynamics/tlm", "Two-link manipulator dynamics");
 
-void require_state(const Vector& s, const std::string& path) {
-  if (s.size() != 5) {
-    throw NumericError(
-        path, "expected a 5-element two-link manipulator state, found " + std::to_string(s.size()));
-  }
-}
-
 const Vector& tlm_action_max() {
   static const Vector v = make_vector({1.5, 1});
   return v;
@@ -70,7 +63,7 @@ class TlmBalancingTask : public Task {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state(s, path());
+    require_state_size(s, 5, "two-link manipulator", path());
     obs->v.resize(4);
     obs->v << wrap_positive(s[0] + M_PI), wrap_positive(s[1] + M_PI), s[2], s[3];
     obs->absorbing = false;
@@ -113,7 +106,7 @@ class TlmRegulatorTask : public RegulatorTask {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state(s, path());
+    require_state_size(s, 5, "two-link manipulator", path());
     normalize(s, &obs->v);
     obs->absorbing = false;
     *terminal = regulator_terminal(s);
@@ -157,7 +150,7 @@ class TlmReachingTask : public Task {
   }
 
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state(s, path());
+    require_state_size(s, 5, "two-link manipulator", path());
     double px, py;
     effector(s, &px, &py);
     obs->v.resize(6);

@@ -19,10 +19,7 @@ constexpr int kWind[kWidth] = {0, 0, 0, 1, 1, 1, 2, 2, 1, 0};
 class WindyModel : public Model {
  public:
   double step(const Vector& state, const Vector& action, Vector* next) override {
-    if (state.size() != 3) {
-      throw NumericError(path(),
-                         "expected a 3-element windy state, found " + std::to_string(state.size()));
-    }
+    require_state_size(state, 3, "windy", path());
     *next = state;
     const double av = action[0];
     const int a =

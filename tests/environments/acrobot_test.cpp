@@ -87,7 +87,7 @@ TEST(AcrobotDynamics, MirroredStateAndTorqueGiveMirroredTrajectories) {
 TEST(AcrobotDynamics, VelocityLimitsStopFurtherAcceleration) {
   auto tree = build(yaml());
   const auto* dyn = tree->get<Dynamics>("environment/model/dynamics");
-  // Upright-ish state falling: pick states beyond the limits and check outward acceleration is cut.
+  // States beyond both velocity limits: the acceleration pushing further out is cut.
   for (double t1 : {0.5, 1.5, 2.5, -1.0}) {
     const Vector fast = constant({t1, 0.3, 4 * M_PI + 0.1, 9 * M_PI + 0.1, 0});
     const Vector xd = derivative(*dyn, fast, constant({1}));

@@ -58,5 +58,9 @@ double wrap_positive(double angle);
 double wrap_centered(double angle);
 // Distance from upright as the facts define it: fmod(|a|, 2pi), minus 2pi if above pi.
 double upright_distance(double angle);
+// Throws NumericError (naming `path`) unless `state` has `n` elements: a task or model was
+// combined with the wrong dynamics.
+void require_state_size(const Vector& state, Eigen::Index n, const char* system,
+                        const std::string& path);
 
 }  // namespace grl
