@@ -26,6 +26,11 @@ class DynamicalModel : public Model {
     dynamics_ = &config.require<Dynamics>("dynamics");
   }
 
+  // Scalar loops: the derivative was just written element by element, and vector loads of it
+  // would stall on store forwarding (measured: 2x slower for small states).
+#if defined(__GNUC__) && !defined(__clang__)
+  __attribute__((optimize("no-tree-vectorize")))
+#endif
   double step(const Vector& state, const Vector& actuation, Vector* next) override {
     const Eigen::Index n = state.size();
     if (k1_.size() != n) {
