@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 class OdeEnvironment : public Environment {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Str("xml", "XML configuration filename", "pendulum.xml"));
+    config->push_back(CRP::Str("xml", "XML configuration filename", "robot.xml"));
     config->push_back(CRP::Int("randomize", "Randomize initial state", 0).range(0, 1));
     config->push_back(CRP::Int("visualize", "Whether to display 3D visualization", 0).range(0, 1));
     Task::request(role, config);

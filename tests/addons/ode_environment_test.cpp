@@ -452,6 +452,7 @@ TEST(OdeSceneFormat, MissingOrMalformedInputIsAConfigError) {
 TEST(OdeSceneFormat, BundledScenesResolveByBareName) {
   SKIP_WITHOUT_ODE();
   EXPECT_EQ(ode_error("cart_pole.xml"), "");
+  EXPECT_EQ(ode_error("../addons/odesim/cfg/robot.xml"), "");  // the reference's default path
   EXPECT_EQ(ode_error(scene("cart_pole.xml")), "");
 }
 
@@ -694,6 +695,78 @@ TEST(OdeRandomize, StartsAreReproducibleAndDrawnFromTheObjectsStream) {
     EXPECT_LT(std::abs(a[i]), 0.45);  // difference of two draws in [-0.2, 0.2], one step later
     if (i > 0) EXPECT_NE(a[i], a[i - 1]);
   }
+}
+
+}  // namespace
+}  // namespace grl
+
+namespace grl {
+namespace {
+
+// --- The default scene: a wheeled double inverted pendulum with floor contacts -----------------
+
+TEST(OdeRobotScene, IsTheDefaultAndPolesFallWithoutControl) {
+  SKIP_WITHOUT_ODE();
+  auto tree = testing::build("environment:\n  type: environment/ode\n");
+  EXPECT_EQ(provided(*tree, "environment/observation_dims")[0], 4);
+  EXPECT_EQ(provided(*tree, "environment/action_max"), Vector::Constant(1, 3));
+  EXPECT_EQ(provided(*tree, "environment/reward_min"), Vector::Constant(1, -100));
+  Environment* env = tree->get<Environment>("environment");
+  Observation obs;
+  env->start(0, &obs);
+  EXPECT_NEAR(obs[0], M_PI, 0.05);  // upright (tilted by < 0.025 pi), one step after loading
+  EXPECT_NEAR(obs[2], M_PI, 0.05);
+  int steps = 0, terminal = 0;
+  double reward = 0;
+  while (terminal == 0) {
+    env->step(Vector::Zero(1), &obs, &reward, &terminal);
+    ++steps;
+    if (terminal == 0) EXPECT_EQ(reward, 1);
+  }
+  EXPECT_EQ(terminal, kAbsorbing);
+  EXPECT_EQ(reward, -100);
+  EXPECT_LT(steps, 400);  // fell before the 20 s timeout
+  const bool beyond = std::abs(obs[0] - M_PI) >= 0.45 * M_PI || std::abs(obs[2] - M_PI) >= 0.45 * M_PI;
+  EXPECT_TRUE(beyond);
+}
+
+// Random torques with randomised starts: the robot stays on its wheel and casters (contacts
+// hold it at its height), and nothing becomes NaN.
+TEST(OdeRobotScene, RandomTorquesKeepTheRobotOnTheFloor) {
+  SKIP_WITHOUT_ODE();
+  const std::string dir = testing::temp_dir("ode_robot");
+  // The same world with the base height, the tyre's contact flag and pole 1's angle observed.
+  auto tree = build_ode(write_scene(dir, "robot_plus.xml", R"(<configuration>
+  <constants><pi>2*acos(0)</pi></constants>
+  <include><filename>)" + scene("robot.xml") + R"(</filename><path>ode</path></include>
+  <policy>
+    <statevar><expression>robot.base.z</expression><min>0</min><max>1</max></statevar>
+    <statevar><expression>robot.tyre.contact</expression><min>0</min><max>1</max></statevar>
+    <statevar><expression>robot.hinge1.angle</expression><min>-pi</min><max>pi</max></statevar>
+    <actionvar><variable>robot.wheelaxle.torque</variable><expression>x</expression>
+      <min>-3</min><max>3</max></actionvar>
+    <termination><expression>abs(robot.hinge1.angle) > 0.45*pi</expression></termination>
+  </policy></configuration>)"),
+                       1, 4);
+  Environment* env = tree->get<Environment>("environment");
+  Rng rng(9);
+  Observation obs;
+  int total = 0, in_contact = 0;
+  for (int episode = 0; episode < 10; ++episode) {
+    env->start(0, &obs);
+    int terminal = 0, steps = 0;
+    double reward;
+    while (terminal == 0 && steps < 100) {
+      env->step(Vector::Constant(1, rng.uniform(-3, 3)), &obs, &reward, &terminal);
+      ++steps;
+      ASSERT_TRUE(obs.v.allFinite());
+      EXPECT_NEAR(obs[0], 0.1, 0.005) << episode << " " << steps;
+      ++total;
+      in_contact += obs[1] == 1;
+    }
+  }
+  // The soft tyre may leave the floor for a moment under a sudden torque reversal.
+  EXPECT_GT(in_contact, 0.95 * total);
 }
 
 }  // namespace
