@@ -528,6 +528,42 @@ TEST(OdeMotors, ActuationDelayTakesTheObservationEarly) {
   EXPECT_NEAR(obs[1], a * h * 10, 1e-12);  // the new (zero) command acts 0.03 s later
 }
 
+// A free body without gravity: the anchor-force actuator pushes along x, an external force
+// along z; both follow the semi-implicit Euler formula exactly.
+TEST(OdeMotors, AnchorForceActuatorAndExternalForce) {
+  SKIP_WITHOUT_ODE();
+  const std::string dir = testing::temp_dir("ode_free_body");
+  const std::string xml = R"(<configuration><ode>
+  <steptime>0.1</steptime><subsamplingfactor>10</subsamplingfactor>
+  <object><name>robot</name>
+    <body><name>b</name><mass>4</mass><IXX>1</IXX><IYY>1</IYY><IZZ>1</IZZ>
+      <CMX>0.1</CMX><anchor><name>c</name><x>0.1</x></anchor></body>
+    <externalforce><bodyname>b</bodyname><forceX>0</forceX><forceY>0</forceY><forceZ>2</forceZ>
+      <bodyX>0.1</bodyX><bodyY>0</bodyY><bodyZ>0</bodyZ></externalforce>
+  </object></ode>
+  <policy>
+    <statevar><expression>robot.b.x</expression><min>-1</min><max>1</max></statevar>
+    <statevar><expression>robot.b.z</expression><min>-1</min><max>1</max></statevar>
+    <statevar><expression>robot.b.orientation.w</expression><min>-1</min><max>1</max></statevar>
+    <actionvar><variable>robot.b.c.x</variable><expression>x</expression>
+      <min>-1</min><max>1</max></actionvar>
+  </policy></configuration>)";
+  auto tree = build_ode(write_scene(dir, "free.xml", xml));
+  Environment* env = tree->get<Environment>("environment");
+  Observation obs;
+  env->start(0, &obs);  // one step with zero command: only the external force acts
+  const double h = 0.01, az = 2.0 / 4;
+  EXPECT_NEAR(obs[0], 0, 1e-12);
+  EXPECT_NEAR(obs[1], az * h * h * 10 * 11 / 2, 1e-12);
+  double reward;
+  int terminal;
+  env->step(Vector::Constant(1, 8), &obs, &reward, &terminal);
+  const double ax = 8.0 / 4;
+  EXPECT_NEAR(obs[0], ax * h * h * 10 * 11 / 2, 1e-12);
+  EXPECT_NEAR(obs[1], az * h * h * 20 * 21 / 2, 1e-12);
+  EXPECT_NEAR(obs[2], 1, 1e-12);  // forces at the centre of mass do not rotate it
+}
+
 // A body on a hinge without gravity: J w' = eta G k (V - G k w) / R with V clipped to the
 // supply voltage, so w(t) = w_inf (1 - exp(-t / tau)), w_inf = V / (G k),
 // tau = J R / (eta (G k)^2).
@@ -693,7 +729,9 @@ TEST(OdeRandomize, StartsAreReproducibleAndDrawnFromTheObjectsStream) {
   EXPECT_NE(a, c);
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_LT(std::abs(a[i]), 0.45);  // difference of two draws in [-0.2, 0.2], one step later
-    if (i > 0) EXPECT_NE(a[i], a[i - 1]);
+    if (i > 0) {
+      EXPECT_NE(a[i], a[i - 1]);
+    }
   }
 }
 
@@ -721,7 +759,9 @@ TEST(OdeRobotScene, IsTheDefaultAndPolesFallWithoutControl) {
   while (terminal == 0) {
     env->step(Vector::Zero(1), &obs, &reward, &terminal);
     ++steps;
-    if (terminal == 0) EXPECT_EQ(reward, 1);
+    if (terminal == 0) {
+      EXPECT_EQ(reward, 1);
+    }
   }
   EXPECT_EQ(terminal, kAbsorbing);
   EXPECT_EQ(reward, -100);
