@@ -4,9 +4,8 @@
 // observation_dims and action_dims, which must then agree). `options` is Lua code run before the
 // file, e.g. "timeout = 4.99". Randomness comes from the task's own stream (grl.uniform,
 // grl.normal, math.random), so runs are reproducible.
-#include <lua.hpp>
-
 #include <filesystem>
+#include <lua.hpp>
 #include <string>
 
 #include "grl/environments/environment.h"
@@ -200,13 +199,15 @@ class LuaTask : public Task {
 
   void install_library() {
     Rng* rng = &this->rng();
-    const luaL_Reg grl_functions[] = {{"uniform", lua_uniform}, {"normal", lua_normal}, {nullptr, nullptr}};
+    const luaL_Reg grl_functions[] = {
+        {"uniform", lua_uniform}, {"normal", lua_normal}, {nullptr, nullptr}};
     lua_newtable(L_);
     lua_pushlightuserdata(L_, rng);
     luaL_setfuncs(L_, grl_functions, 1);
     lua_setglobal(L_, "grl");
     lua_getglobal(L_, "math");
-    const luaL_Reg math_functions[] = {{"random", lua_random}, {"randomseed", lua_randomseed}, {nullptr, nullptr}};
+    const luaL_Reg math_functions[] = {
+        {"random", lua_random}, {"randomseed", lua_randomseed}, {nullptr, nullptr}};
     lua_pushlightuserdata(L_, rng);
     luaL_setfuncs(L_, math_functions, 1);
     lua_pop(L_, 1);
@@ -234,10 +235,11 @@ class LuaTask : public Task {
     const std::string type = luaL_typename(L_, -1);
     lua_pop(L_, 1);
     if (present)
-      throw ConfigError(file_ + ": expected '" + name + "' to be a function, found a " + type, path());
+      throw ConfigError(file_ + ": expected '" + name + "' to be a function, found a " + type,
+                        path());
     if (required)
-      throw ConfigError(file_ + ": the Lua task does not define the function '" + std::string(name) +
-                            "' (required: start, observe, evaluate)",
+      throw ConfigError(file_ + ": the Lua task does not define the function '" +
+                            std::string(name) + "' (required: start, observe, evaluate)",
                         path());
     return f;
   }
@@ -268,9 +270,9 @@ class LuaTask : public Task {
     const std::string type = luaL_typename(L_, -1);
     lua_pop(L_, 1);
     if (!isnum)
-      throw ConfigError(file_ + ": expected the global '" + std::string(name) +
-                            "' to be a number, found " + type,
-                        path());
+      throw ConfigError(
+          file_ + ": expected the global '" + std::string(name) + "' to be a number, found " + type,
+          path());
     return v;
   }
 
@@ -340,7 +342,8 @@ class LuaTask : public Task {
 
   void call(const Function& f, int nargs, int nresults) const {
     if (lua_pcall(L_, nargs, nresults, 0) != LUA_OK) {
-      std::string m = lua_isstring(L_, -1) ? lua_tostring(L_, -1) : "(error object is not a string)";
+      std::string m =
+          lua_isstring(L_, -1) ? lua_tostring(L_, -1) : "(error object is not a string)";
       lua_settop(L_, 0);
       throw Error(path() + ": Lua error in function '" + f.name + "': " + m);
     }

@@ -113,8 +113,8 @@ XmlNode convert(const tinyxml2::XMLElement* e, const std::string& file) {
   node.line = e->GetLineNum();
   if (const char* verbose = e->Attribute("verbose")) {
     const std::string v = verbose;
-    if (v != "false" && v != "0") log::notice(file, node.name + " (line " +
-                                                    std::to_string(node.line) + "): " + v);
+    if (v != "false" && v != "0")
+      log::notice(file, node.name + " (line " + std::to_string(node.line) + "): " + v);
   }
   const tinyxml2::XMLNode* first = e->FirstChild();
   while (first && first->ToComment()) first = first->NextSibling();

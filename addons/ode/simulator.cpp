@@ -34,8 +34,8 @@ void ode_error_handler(int num, const char* msg, va_list ap) {
 }
 
 void ode_message_handler(int num, const char* msg, va_list ap) {
-  if (ode_message.empty()) ode_message = "ODE message " + std::to_string(num) + ": " +
-                                         format_va(msg, ap);
+  if (ode_message.empty())
+    ode_message = "ODE message " + std::to_string(num) + ": " + format_va(msg, ap);
 }
 
 void init_ode() {
@@ -90,7 +90,7 @@ std::map<std::string, double> leo_perturbation(Rng* rng) {
 }
 
 bool has_leo_body(const Object& o) {
-  static const std::set<std::string> names = {"torso", "upperlegleft", "upperlegright",
+  static const std::set<std::string> names = {"torso",        "upperlegleft",  "upperlegright",
                                               "lowerlegleft", "lowerlegright", "footright",
                                               "arm"};
   for (const auto& b : o.bodies)
@@ -218,17 +218,23 @@ Vec3 Body::world_point(const Vec3& p) const {
 
 double Joint::position() const {
   switch (type) {
-    case kHinge: return dJointGetHingeAngle(id);
-    case kSlider: return dJointGetSliderPosition(id);
-    default: return 0;
+    case kHinge:
+      return dJointGetHingeAngle(id);
+    case kSlider:
+      return dJointGetSliderPosition(id);
+    default:
+      return 0;
   }
 }
 
 double Joint::rate() const {
   switch (type) {
-    case kHinge: return dJointGetHingeAngleRate(id);
-    case kSlider: return dJointGetSliderPositionRate(id);
-    default: return 0;
+    case kHinge:
+      return dJointGetHingeAngleRate(id);
+    case kSlider:
+      return dJointGetSliderPositionRate(id);
+    default:
+      return 0;
   }
 }
 
@@ -392,8 +398,9 @@ void Simulator::build_body(Object* o, const XmlNode& n) {
                      n.number("IZZ"), n.number("IXY", 0), n.number("IXZ", 0), n.number("IYZ", 0));
   if (!(m.mass > 0)) throw n.error("expected a positive mass");
   if (!dMassCheck(&m))
-    throw n.error("the inertia tensor is not positive definite (or violates the triangle "
-                  "inequality)");
+    throw n.error(
+        "the inertia tensor is not positive definite (or violates the triangle "
+        "inequality)");
   for (const XmlNode* a : n.all("anchor"))
     body->anchors[a->str("name")] = read_vec(*a, "x", "y", "z", 0, false);
   body->id = dBodyCreate(world_);
@@ -545,11 +552,21 @@ void Simulator::create_joint(Joint* j, const XmlNode& n) {
     return Vec3(n.number(x), n.number(y), n.number(z));
   };
   switch (j->type) {
-    case Joint::kHinge: j->id = dJointCreateHinge(world_, nullptr); break;
-    case Joint::kSlider: j->id = dJointCreateSlider(world_, nullptr); break;
-    case Joint::kBall: j->id = dJointCreateBall(world_, nullptr); break;
-    case Joint::kUniversal: j->id = dJointCreateUniversal(world_, nullptr); break;
-    case Joint::kFixed: j->id = dJointCreateFixed(world_, nullptr); break;
+    case Joint::kHinge:
+      j->id = dJointCreateHinge(world_, nullptr);
+      break;
+    case Joint::kSlider:
+      j->id = dJointCreateSlider(world_, nullptr);
+      break;
+    case Joint::kBall:
+      j->id = dJointCreateBall(world_, nullptr);
+      break;
+    case Joint::kUniversal:
+      j->id = dJointCreateUniversal(world_, nullptr);
+      break;
+    case Joint::kFixed:
+      j->id = dJointCreateFixed(world_, nullptr);
+      break;
   }
   dJointAttach(j->id, j->body1 ? j->body1->id : nullptr, j->body2 ? j->body2->id : nullptr);
   auto set_param = [j](int param, double value) {
@@ -620,7 +637,8 @@ void Simulator::create_joint(Joint* j, const XmlNode& n) {
         m.supply = mn->number("supplyvoltage");
         m.armature = mn->number("armatureinertia", 0);
         if (!(m.resistance > 0)) throw mn->error("expected a positive terminalresistance");
-        if (!(m.k * m.ratio != 0)) throw mn->error("expected nonzero torqueconstant and gearbox ratio");
+        if (!(m.k * m.ratio != 0))
+          throw mn->error("expected nonzero torqueconstant and gearbox ratio");
         if (m.armature * m.ratio * m.ratio > 0) {
           m.tracker_k = mn->number("trackerK");
           m.tracker_d = mn->number("trackerD");
@@ -792,8 +810,8 @@ void Simulator::apply_actuation(double h) {
           effort = gk * (v - gk * w) / m.resistance;
           const double inertia = m.armature * m.ratio * m.ratio;
           if (inertia > 0) {
-            const double tc = m.tracker_k * (j->position() - m.disc_angle) +
-                              m.tracker_d * (w - m.disc_rate);
+            const double tc =
+                m.tracker_k * (j->position() - m.disc_angle) + m.tracker_d * (w - m.disc_rate);
             m.disc_rate += h * tc / inertia;
             m.disc_angle += h * m.disc_rate;
             effort -= tc;
@@ -807,8 +825,7 @@ void Simulator::apply_actuation(double h) {
     }
     for (const ExternalForce& f : o->forces) {
       const Vec3 p = f.point - f.body->cm;
-      dBodyAddForceAtRelPos(f.body->id, f.force.x(), f.force.y(), f.force.z(), p.x(), p.y(),
-                            p.z());
+      dBodyAddForceAtRelPos(f.body->id, f.force.x(), f.force.y(), f.force.z(), p.x(), p.y(), p.z());
     }
   }
   for (const Actuator& a : actuators_) {
@@ -902,8 +919,8 @@ void Simulator::check_finite(const std::string& path) const {
       const dReal* w = dBodyGetAngularVel(b->id);
       for (int k = 0; k < 3; ++k)
         if (!std::isfinite(p[k]) || !std::isfinite(v[k]) || !std::isfinite(w[k]))
-          throw NumericError(path, "body " + o->name + "." + b->name +
-                                       " has a non-finite position or velocity");
+          throw NumericError(
+              path, "body " + o->name + "." + b->name + " has a non-finite position or velocity");
     }
 }
 
@@ -929,7 +946,11 @@ std::function<double()> Simulator::make_sensor(const std::string& name) {
     if (q == "x") return [rel] { return rel().x(); };
     if (q == "y") return [rel] { return rel().y(); };
     if (q == "z") return [rel] { return rel().z(); };
-    if (q == "azimuth") return [rel] { const Vec3 r = rel(); return std::atan2(r.y(), r.x()); };
+    if (q == "azimuth")
+      return [rel] {
+        const Vec3 r = rel();
+        return std::atan2(r.y(), r.x());
+      };
     if (q == "elevation")
       return [rel] {
         const Vec3 r = rel();
@@ -948,8 +969,7 @@ std::function<double()> Simulator::make_sensor(const std::string& name) {
     const Motor* m = j->motors.empty() ? nullptr : &j->motors.front();
     if (q == "angle" || q == "position") return [j] { return j->position(); };
     if (q == "anglerate" || q == "positionrate") return [j] { return j->rate(); };
-    if (q == "torque")
-      return [m] { return m && m->type != Motor::kServo ? m->torque : 0.0; };
+    if (q == "torque") return [m] { return m && m->type != Motor::kServo ? m->torque : 0.0; };
     if (q == "voltage") return [m] { return m && m->type == Motor::kServo ? m->voltage : 0.0; };
     return nullptr;
   }
@@ -1010,10 +1030,14 @@ Actuator* Simulator::actuator(const std::string& name, const XmlNode& where) {
     } else if (parts.size() != 3) {
       return fail("expected object.joint.mode");
     }
-    if (mode == "torque") a.mode = Actuator::kTorque;
-    else if (mode == "force") a.mode = Actuator::kForce;
-    else if (mode == "voltage") a.mode = Actuator::kVoltage;
-    else return fail("unknown mode '" + mode + "' (expected torque, force or voltage)");
+    if (mode == "torque")
+      a.mode = Actuator::kTorque;
+    else if (mode == "force")
+      a.mode = Actuator::kForce;
+    else if (mode == "voltage")
+      a.mode = Actuator::kVoltage;
+    else
+      return fail("unknown mode '" + mode + "' (expected torque, force or voltage)");
     for (Motor& m : j->motors)
       if (m.axis == axis) a.motor = &m;
     if (!a.motor) return fail("joint '" + parts[1] + "' has no motor on that axis");
@@ -1021,14 +1045,19 @@ Actuator* Simulator::actuator(const std::string& name, const XmlNode& where) {
   } else if (Body* b = o->body(parts[1])) {
     if (parts.size() != 4) return fail("expected object.body.anchor.x|y|z");
     auto it = b->anchors.find(parts[2]);
-    if (it == b->anchors.end()) return fail("body '" + parts[1] + "' has no anchor '" + parts[2] + "'");
+    if (it == b->anchors.end())
+      return fail("body '" + parts[1] + "' has no anchor '" + parts[2] + "'");
     a.mode = Actuator::kAnchorForce;
     a.body = b;
     a.point = it->second;
-    if (parts[3] == "x") a.direction = Vec3::UnitX();
-    else if (parts[3] == "y") a.direction = Vec3::UnitY();
-    else if (parts[3] == "z") a.direction = Vec3::UnitZ();
-    else return fail("expected axis x, y or z");
+    if (parts[3] == "x")
+      a.direction = Vec3::UnitX();
+    else if (parts[3] == "y")
+      a.direction = Vec3::UnitY();
+    else if (parts[3] == "z")
+      a.direction = Vec3::UnitZ();
+    else
+      return fail("expected axis x, y or z");
   } else {
     return fail("no joint or body '" + parts[1] + "' in object '" + parts[0] + "'");
   }

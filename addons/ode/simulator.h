@@ -70,9 +70,9 @@ struct Body {
   std::string name;
   Object* object = nullptr;
   dBodyID id = nullptr;
-  Vec3 cm = Vec3::Zero();                    // centre of mass in the body reference frame
-  std::map<std::string, Vec3> anchors;       // body reference frame
-  Mat3 rotation = Mat3::Identity();          // rotation used by the last assembly
+  Vec3 cm = Vec3::Zero();               // centre of mass in the body reference frame
+  std::map<std::string, Vec3> anchors;  // body reference frame
+  Mat3 rotation = Mat3::Identity();     // rotation used by the last assembly
   // The world position of a point given in the body reference frame.
   Vec3 world_point(const Vec3& p) const;
 };

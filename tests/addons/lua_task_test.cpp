@@ -14,10 +14,10 @@
 namespace grl {
 namespace {
 
-#define SKIP_WITHOUT_LUA()                                                       \
-  do {                                                                           \
-    if (Registry::instance().find("task/lua") == nullptr)                        \
-      GTEST_SKIP() << "the lua add-on is not built (install liblua5.4-dev)";     \
+#define SKIP_WITHOUT_LUA()                                                   \
+  do {                                                                       \
+    if (Registry::instance().find("task/lua") == nullptr)                    \
+      GTEST_SKIP() << "the lua add-on is not built (install liblua5.4-dev)"; \
   } while (0)
 
 std::string pendulum(const std::string& task) {
@@ -47,8 +47,8 @@ std::string write_lua(const std::string& dir, const std::string& name, const std
 }
 
 std::string lua_error(const std::string& file, const std::string& options = "") {
-  return testing::build_error(pendulum("    type: task/lua\n    file: " + file +
-                                       "\n    options: \"" + options + "\"\n"));
+  return testing::build_error(
+      pendulum("    type: task/lua\n    file: " + file + "\n    options: \"" + options + "\"\n"));
 }
 
 Vector provided(const ConfigTree& tree, const std::string& path) {
@@ -133,9 +133,10 @@ TEST(LuaTask, InvertAndOptions) {
 TEST(LuaTask, RandomStartsComeFromTheTasksStream) {
   SKIP_WITHOUT_LUA();
   auto starts = [](uint64_t seed) {
-    auto tree = testing::build(
-        pendulum(std::string(kLuaTask) + "    options: \"randomization = 1; math.randomseed(42)\"\n"),
-        seed);
+    auto tree =
+        testing::build(pendulum(std::string(kLuaTask) +
+                                "    options: \"randomization = 1; math.randomseed(42)\"\n"),
+                       seed);
     Task* task = tree->get<Task>("environment/task");
     std::vector<double> out;
     Vector s;
@@ -224,8 +225,7 @@ TEST(LuaTask, MissingFunctionOrRangeIsAConfigError) {
   EXPECT_NE(e.find("'action_max' to be a table of numbers, found number"), std::string::npos) << e;
   code = std::string(kMinimal) + "observation_dims = 2\n";
   e = lua_error(write_lua(dir, "dims.lua", code));
-  EXPECT_NE(e.find("observation_dims is 2 but the ranges have 1 elements"), std::string::npos)
-      << e;
+  EXPECT_NE(e.find("observation_dims is 2 but the ranges have 1 elements"), std::string::npos) << e;
   EXPECT_NE(lua_error(dir + "/nothere.lua").find("not found"), std::string::npos);
 }
 

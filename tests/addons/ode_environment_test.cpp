@@ -211,7 +211,7 @@ TEST(OdeEnvironment, CartPoleSceneMatchesCartPoleEquations) {
   EXPECT_NEAR(obs[1], 0, 1e-12);  // phi = 0: hanging down
   Rng rng(3);
   double f = 0, dx = 0, dphi = 0, dxd = 0, dw = 0;
-  for (int step = 1; step <= 80; ++step) {  // 4 s
+  for (int step = 1; step <= 80; ++step) {                              // 4 s
     if (step % 5 == 1) f = rng.uniform(-10, 10) - 8 * s[0] - 4 * s[2];  // stays near the middle
     double reward;
     int terminal;
@@ -225,9 +225,9 @@ TEST(OdeEnvironment, CartPoleSceneMatchesCartPoleEquations) {
     dw = std::max(dw, std::abs(obs[3] - s[3]));
     // task/cart_pole/swingup's reward on the next state (no shaping, no action penalty).
     const double alpha = wrap(obs[1] - M_PI);
-    EXPECT_NEAR(reward,
-                -2 * obs[0] * obs[0] - 0.1 * obs[2] * obs[2] - alpha * alpha - 0.1 * obs[3] * obs[3],
-                1e-9);
+    EXPECT_NEAR(
+        reward,
+        -2 * obs[0] * obs[0] - 0.1 * obs[2] * obs[2] - alpha * alpha - 0.1 * obs[3] * obs[3], 1e-9);
   }
   EXPECT_LT(dx, 0.005);
   EXPECT_LT(dphi, 0.01);
@@ -294,7 +294,8 @@ std::string hanging_pole(const std::string& constants, const std::string& policy
   return R"(<?xml version="1.0"?>
 <configuration>
   <version>1.1</version>
-  <constants>)" + constants + R"(</constants>
+  <constants>)" +
+         constants + R"(</constants>
   <ode>
     <steptime>0.01</steptime>
     <subsamplingfactor>10</subsamplingfactor>
@@ -318,10 +319,13 @@ std::string hanging_pole(const std::string& constants, const std::string& policy
         <anchor2><bodyname>world</bodyname><anchorname>pivot</anchorname></anchor2>
         <axisX>0</axisX><axisY>1</axisY><axisZ>0</axisZ>
         <motor><type>torque</type></motor>
-      </joint>)" + extra_object + R"(
-    </object>)" + ode_extra + R"(
+      </joint>)" +
+         extra_object + R"(
+    </object>)" +
+         ode_extra + R"(
   </ode>
-  <policy>)" + policy + R"(
+  <policy>)" +
+         policy + R"(
     <actionvar><variable>robot.hinge.torque</variable><expression>x</expression>
       <min>-1</min><max>1</max></actionvar>
   </policy>
@@ -340,9 +344,10 @@ TEST(OdeSceneFormat, ConstantsAreExpressionsInDocumentOrderAndTheFirstDefinition
   const std::string dir = testing::temp_dir("ode_constants");
   // The included file defines a = 5 (ignored: the including file's a = 2 comes first) and
   // c = a + 1, evaluated after the including file's constants, so c = 3.
-  write_scene(dir, "inner.xml",
-              hanging_pole("<a>5</a><c>a + 1</c><dd>c*10</dd>",
-                           statevar("robot.pole.z", "b", "c") + statevar("robot.pole.x", "-dd", "dd")));
+  write_scene(
+      dir, "inner.xml",
+      hanging_pole("<a>5</a><c>a + 1</c><dd>c*10</dd>",
+                   statevar("robot.pole.z", "b", "c") + statevar("robot.pole.x", "-dd", "dd")));
   const std::string outer = write_scene(dir, "outer.xml", R"(<configuration>
   <constants><a>2</a><b>a*3 - 0.5</b></constants>
   <include><filename>inner.xml</filename><path>ode</path><path>policy</path></include>
@@ -360,9 +365,10 @@ TEST(OdeSceneFormat, StringConstantsAreSubstitutedIntoRunTimeExpressions) {
   // `height` is a string constant (it names a sensor); `limit` is numeric.
   const std::string file = write_scene(
       dir, "s.xml",
-      hanging_pole("<limit>0.7</limit><height>robot.pole.z</height><low>(height &lt; limit)</low>",
-                   statevar("height") + "<termination><expression>low</expression></termination>" +
-                       "<reward><expression>10*height</expression><min>0</min><max>10</max></reward>"));
+      hanging_pole(
+          "<limit>0.7</limit><height>robot.pole.z</height><low>(height &lt; limit)</low>",
+          statevar("height") + "<termination><expression>low</expression></termination>" +
+              "<reward><expression>10*height</expression><min>0</min><max>10</max></reward>"));
   auto tree = build_ode(file);
   Environment* env = tree->get<Environment>("environment");
   Observation obs;
@@ -390,7 +396,8 @@ TEST(OdeSceneFormat, StringsSectionProtectsLiterals) {
   SKIP_WITHOUT_ODE();
   const std::string dir = testing::temp_dir("ode_literals");
   // A numeric constant called `pole` would rename the body to "3"...
-  const std::string plain = write_scene(dir, "plain.xml", hanging_pole("<pole>3</pole>", statevar("robot.pole.z")));
+  const std::string plain =
+      write_scene(dir, "plain.xml", hanging_pole("<pole>3</pole>", statevar("robot.pole.z")));
   EXPECT_NE(ode_error(plain).find("unknown name 'robot.pole.z'"), std::string::npos)
       << ode_error(plain);
   // ...unless the strings section marks "pole" as a literal.
@@ -462,7 +469,8 @@ TEST(OdeSceneFormat, BundledScenesResolveByBareName) {
 // gives v_n = a n h and x_n = a h^2 n (n+1) / 2 exactly.
 std::string sled(const std::string& delay = "0") {
   return R"(<configuration><ode>
-  <steptime>0.1</steptime><subsamplingfactor>10</subsamplingfactor><actuationdelay>)" + delay +
+  <steptime>0.1</steptime><subsamplingfactor>10</subsamplingfactor><actuationdelay>)" +
+         delay +
          R"(</actuationdelay>
   <anchor><name>o</name></anchor>
   <object><name>robot</name>
@@ -504,7 +512,7 @@ TEST(OdeMotors, ForceMotorOnASliderFollowsTheSemiImplicitEulerStep) {
     EXPECT_NEAR(obs[0], a * h * h * n * (n + 1) / 2, 1e-12);
     EXPECT_NEAR(obs[1], a * h * n, 1e-12);
     EXPECT_NEAR(obs[2], a * h * n, 1e-12);
-    EXPECT_NEAR(obs[3], 3.0, 1e-12);  // the motor's command
+    EXPECT_NEAR(obs[3], 3.0, 1e-12);              // the motor's command
     EXPECT_NEAR(reward, obs[0] - prev_x, 1e-12);  // position~ is the previous evaluation's
     EXPECT_EQ(terminal, 0);
     prev_x = obs[0];
@@ -666,7 +674,8 @@ TEST(OdeSensors, RelativePositionAndOrientation) {
   const std::string file = override_scene(dir, "cart_pole.xml", "");
   // Replace the policy by sensors of the pole relative to the cart.
   const std::string xml = R"(<configuration>
-  <include><filename>)" + scene("cart_pole.xml") + R"(</filename><path>ode</path></include>
+  <include><filename>)" + scene("cart_pole.xml") +
+                          R"(</filename><path>ode</path></include>
   <policy>
     <statevar><expression>robot.pole.z@robot.cart</expression><min>0</min><max>1</max></statevar>
     <statevar><expression>robot.pole.distance@robot.cart</expression><min>0</min><max>1</max></statevar>
@@ -766,7 +775,8 @@ TEST(OdeRobotScene, IsTheDefaultAndPolesFallWithoutControl) {
   EXPECT_EQ(terminal, kAbsorbing);
   EXPECT_EQ(reward, -100);
   EXPECT_LT(steps, 400);  // fell before the 20 s timeout
-  const bool beyond = std::abs(obs[0] - M_PI) >= 0.45 * M_PI || std::abs(obs[2] - M_PI) >= 0.45 * M_PI;
+  const bool beyond =
+      std::abs(obs[0] - M_PI) >= 0.45 * M_PI || std::abs(obs[2] - M_PI) >= 0.45 * M_PI;
   EXPECT_TRUE(beyond);
 }
 
@@ -787,7 +797,7 @@ TEST(OdeRobotScene, RandomTorquesKeepTheRobotOnTheFloor) {
       <min>-3</min><max>3</max></actionvar>
     <termination><expression>abs(robot.hinge1.angle) > 0.45*pi</expression></termination>
   </policy></configuration>)"),
-                       1, 4);
+                        1, 4);
   Environment* env = tree->get<Environment>("environment");
   Rng rng(9);
   Observation obs;
