@@ -19,4 +19,12 @@ class Agent : public Configurable {
   virtual void report(std::ostream& os) const {}
 };
 
+// agent/sub/*: an agent that states how confident it is to act at an observation; master agents
+// (agent/master/*) choose among sub-agents by it.
+class SubAgent : public Agent {
+ public:
+  // Usually in [0, 1]: 1 = this agent should act at `obs`.
+  virtual double confidence(const Observation& obs) = 0;
+};
+
 }  // namespace grl
