@@ -73,13 +73,15 @@ struct TreeNode {
     return n;
   }
 
+  // A copy of the configuration as loaded: nodes added by instantiation are left out.
   std::unique_ptr<TreeNode> clone_source() const {
     auto n = std::make_unique<TreeNode>();
     n->kind = kind;
     n->name = name;
     n->text = text;
     n->loc = loc;
-    for (const auto& c : children) n->add_child(c->clone_source());
+    for (const auto& c : children)
+      if (!c->defaulted && !c->provided) n->add_child(c->clone_source());
     return n;
   }
 };
@@ -653,11 +655,23 @@ struct Instantiator {
 
   TreeNode* lookup(TreeNode* from, const std::string& path) const {
     if (path.empty() || path.find_first_of(" \t[]+,*()") != std::string::npos) return nullptr;
-    if (path[0] == '/') return walk(root, path.substr(1));
+    if (path[0] == '/') return walk(root, rebased(path.substr(1)));
     if (TreeNode* t = walk(from, path); t && t != from && t != root) return t;
     if (text::starts_with(path, "..")) return nullptr;
-    TreeNode* t = walk(root, path);
+    TreeNode* t = walk(root, rebased(path));
     return t == root ? nullptr : t;
+  }
+
+  // An absolute path after the tree's relocations (ConfigTree::relocated).
+  std::string rebased(std::string path) const {
+    for (const auto& [from, to] : tree.options_.rebase) {
+      if (path == from) {
+        path = to;
+      } else if (text::starts_with(path, from + "/")) {
+        path = to + path.substr(from.size());
+      }
+    }
+    return path;
   }
 
   // "did you mean 'experiment/environment/task/action_max'?" for a path that resolves to nothing.
@@ -1162,6 +1176,53 @@ std::string ConfigTree::dump() const {
   }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
+}
+
+std::unique_ptr<ConfigTree> ConfigTree::relocated(const std::string& from, const std::string& to,
+                                                  Options options) const {
+  auto strip = [](const std::string& p) { return p.size() && p[0] == '/' ? p.substr(1) : p; };
+  const std::string f = strip(from), t = strip(to);
+  auto copy = std::make_unique<ConfigTree>(options);
+  copy->root_ = root_->clone_source();
+  // Plain child lookup: the moved node must be a definition, not a reference.
+  auto find = [&](const std::string& path) {
+    TreeNode* n = copy->root_.get();
+    for (const std::string& seg : text::split(path, '/')) {
+      n = n ? n->find_child(seg) : nullptr;
+    }
+    return n;
+  };
+  TreeNode* source = find(f);
+  TreeNode* target = find(t);
+  if (source == nullptr || target == nullptr || target->parent == nullptr || f.empty() || t.empty()) {
+    throw ConfigError("cannot move '" + f + "' to '" + t + "': no such definition");
+  }
+  if (text::starts_with(t + "/", f + "/")) {
+    throw ConfigError("cannot move '" + f + "' into itself ('" + t + "')");
+  }
+  auto detach = [](TreeNode* n) {
+    auto& siblings = n->parent->children;
+    for (auto it = siblings.begin(); it != siblings.end(); ++it) {
+      if (it->get() == n) {
+        std::unique_ptr<TreeNode> owned = std::move(*it);
+        siblings.erase(it);
+        return owned;
+      }
+    }
+    return std::unique_ptr<TreeNode>();
+  };
+  std::unique_ptr<TreeNode> moved = detach(source);
+  TreeNode* parent = target->parent;
+  for (auto& slot : parent->children) {
+    if (slot.get() == target) {
+      moved->name = slot->name;
+      moved->parent = parent;
+      slot = std::move(moved);
+      break;
+    }
+  }
+  copy->options_.rebase.emplace_back(f, t);
+  return copy;
 }
 
 std::string ConfigTree::source() const {

@@ -27,6 +27,9 @@ class ConfigTree {
     bool lenient = false;  // unknown keys are warnings instead of errors
     uint64_t seed = 0;     // global seed (a top-level `seed:` key overrides a default of 0)
     bool seed_given = false;  // true if `seed` came from the command line (wins over the file)
+    // Absolute references starting with `first` are read as starting with `second` (applied in
+    // order); set by relocated().
+    std::vector<std::pair<std::string, std::string>> rebase;
   };
 
   ConfigTree();
@@ -63,6 +66,15 @@ class ConfigTree {
   std::string dump() const;
   // The YAML as loaded and merged, before instantiation.
   std::string source() const;
+
+  // A new, uninstantiated tree with this tree's configuration as loaded (values the instantiation
+  // added - defaults, system values, provided values - are not copied), in which the object
+  // definition at `from` takes the place of the node at `to`; absolute references into `from` are
+  // rebased to `to`. Used to build independent copies of a subtree, e.g. experiment/multi moves
+  // its prototype "experiment/experiment" to "experiment", so that each copy is the same object
+  // tree a configuration with the prototype as its experiment would give.
+  std::unique_ptr<ConfigTree> relocated(const std::string& from, const std::string& to,
+                                        Options options) const;
 
   // Effective seed (command line, else top-level `seed:`, else 0).
   uint64_t seed() const { return options_.seed; }
