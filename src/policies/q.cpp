@@ -31,7 +31,7 @@ class QPolicyBase : public ValuePolicy {
     discretizer_ = &config.require<Discretizer>("discretizer");
     projector_ = &config.require<Projector>("projector");
     representation_ = &config.require<Representation>("representation");
-    sampler_ = config.object<Sampler>("sampler");
+    if (config.has("sampler")) sampler_ = &config.require<Sampler>("sampler");
   }
 
   void values(const Observation& in, Vector* out) override {
@@ -88,6 +88,17 @@ class BoundedQPolicy : public QPolicyBase {
     QPolicyBase::configure(config);
     bound_ = config.get<Vector>("bound");
     if (bound_.size() == 0) throw ConfigError("'bound' is empty: give the largest action change per dimension", path());
+    // One value buffer per subset size, so that acting does not allocate when the size changes.
+    const size_t n = discretizer_->size();
+    sub_values_.resize(n + 1);
+    sub_dist_.resize(n + 1);
+    if (n <= 256) {
+      for (size_t m = 1; m <= n; ++m) {
+        sub_values_[m].resize(static_cast<Eigen::Index>(m));
+        sub_dist_[m].resize(static_cast<Eigen::Index>(m));
+      }
+    }
+    allowed_.reserve(n);
   }
 
   void reconfigure(const Configuration& config) override {
@@ -101,11 +112,7 @@ class BoundedQPolicy : public QPolicyBase {
     ActionType type = ActionType::kUndefined;
     size_t k;
     if (allowed(actions)) {
-      if (sub_values_.size() != static_cast<Eigen::Index>(allowed_.size()))
-        sub_values_.resize(static_cast<Eigen::Index>(allowed_.size()));
-      for (size_t j = 0; j < allowed_.size(); ++j)
-        sub_values_[static_cast<Eigen::Index>(j)] = values_[static_cast<Eigen::Index>(allowed_[j])];
-      k = allowed_[sampler_->sample(time, sub_values_, &type)];
+      k = allowed_[sampler_->sample(time, subset(), &type)];
     } else {
       k = sampler_->sample(time, values_, &type);
     }
@@ -122,16 +129,29 @@ class BoundedQPolicy : public QPolicyBase {
       sampler_->distribution(values_, out);
       return;
     }
-    sub_values_.resize(static_cast<Eigen::Index>(allowed_.size()));
-    for (size_t j = 0; j < allowed_.size(); ++j)
-      sub_values_[static_cast<Eigen::Index>(j)] = values_[static_cast<Eigen::Index>(allowed_[j])];
-    sampler_->distribution(sub_values_, &sub_dist_);
+    Vector& dist = buffer(&sub_dist_, allowed_.size());
+    sampler_->distribution(subset(), &dist);
     out->setZero(values_.size());
     for (size_t j = 0; j < allowed_.size(); ++j)
-      (*out)[static_cast<Eigen::Index>(allowed_[j])] = sub_dist_[static_cast<Eigen::Index>(j)];
+      (*out)[static_cast<Eigen::Index>(allowed_[j])] = dist[static_cast<Eigen::Index>(j)];
   }
 
  private:
+  static Vector& buffer(std::vector<Vector>* buffers, size_t m) {
+    if (buffers->size() <= m) buffers->resize(m + 1);
+    Vector& v = (*buffers)[m];
+    if (v.size() != static_cast<Eigen::Index>(m)) v.resize(static_cast<Eigen::Index>(m));
+    return v;
+  }
+
+  // The values of the allowed actions.
+  const Vector& subset() {
+    Vector& v = buffer(&sub_values_, allowed_.size());
+    for (size_t j = 0; j < allowed_.size(); ++j)
+      v[static_cast<Eigen::Index>(j)] = values_[static_cast<Eigen::Index>(allowed_[j])];
+    return v;
+  }
+
   // Fills allowed_ with the actions within bound of the previous one; false if unconstrained.
   bool allowed(const std::vector<Vector>& actions) {
     if (!has_prev_) return false;
@@ -154,7 +174,8 @@ class BoundedQPolicy : public QPolicyBase {
     return !allowed_.empty();
   }
 
-  Vector bound_, prev_, sub_values_, sub_dist_;
+  Vector bound_, prev_;
+  std::vector<Vector> sub_values_, sub_dist_;
   std::vector<size_t> allowed_;
   bool has_prev_ = false;
 };

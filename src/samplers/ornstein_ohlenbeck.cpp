@@ -47,6 +47,7 @@ class OuSamplerBase : public Sampler {
     ou_.configure(config.get<Vector>("theta"), config.get<Vector>("sigma"), config.get<Vector>("center"), grid_.dims(),
                   noise_in_signal_ ? signal_ : nullptr, path());
     samplers::ou_scale(grid_, ou_, &scale_);
+    target_.setZero(grid_.dims());
     if (config.has("epsilon")) epsilon_ = config.get<double>("epsilon");
   }
 

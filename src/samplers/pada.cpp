@@ -179,6 +179,7 @@ class PadaOuSampler : public Sampler {
     ou_.configure(config.get<Vector>("theta"), config.get<Vector>("sigma"), config.get<Vector>("center"), grid_.dims(),
                   config.object<VectorSignal>("pub_sub_ou_state"), path());
     samplers::ou_scale(grid_, ou_, &scale_);
+    target_.setZero(grid_.dims());
     new_action_ = config.object<VectorSignal>("pub_new_action");
   }
 

@@ -59,8 +59,10 @@ class FunctionRepresentation : public Representation {
     result->setConstant(static_cast<Eigen::Index>(outputs_), value(p));
   }
   double value(const Projection& p) const override {
+    const double base = f_ ? f_(p.dense) : 0.0;
+    if (table_.empty()) return base;  // no lookup key to build (keeps reads allocation-free)
     auto it = table_.find(key(p));
-    return (f_ ? f_(p.dense) : 0.0) + (it == table_.end() ? 0.0 : it->second);
+    return base + (it == table_.end() ? 0.0 : it->second);
   }
   void update(const Projection& p, const Vector& delta) override { update(p, delta[0]); }
   void update(const Projection& p, double delta) override { table_[key(p)] += delta; }
