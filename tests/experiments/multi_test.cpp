@@ -124,6 +124,57 @@ TEST(MultiExperiment, SampleConfigurationRunsReplicatesOfTheReferenceExperiment)
   }
 }
 
+TEST(ConfigTreeRelocated, MovesASubtreeAndRebasesReferencesIntoIt) {
+  const std::string yaml = R"(
+vars:
+  steps: [3]
+experiment:
+  type: experiment/multi
+  instances: 1
+  experiment:
+    type: experiment/online_learning
+    environment:
+      type: environment/modeled
+      model: {type: model/dynamical, dynamics: {type: dynamics/pendulum}}
+      task: {type: task/pendulum/swingup}
+    agent:
+      type: agent/fixed
+      policy:
+        type: mapping/policy/value/q
+        discretizer: {type: discretizer/uniform, min: [-3], max: experiment/experiment/environment/task/action_max, steps: vars/steps}
+        projector: {type: projector/tile_coding, memory: 4096, resolution: [1, 1, 1]}
+        representation: {type: representation/parameterized/linear, memory: ../../projector/memory}
+        sampler: {type: sampler/greedy}
+noise:
+  type: sampler/ornstein_ohlenbeck
+  discretizer: experiment/experiment/agent/policy/discretizer
+  pub_sub_ou_state: /experiment/experiment/state
+)";
+  auto tree = testing::build(yaml, 4);
+  ConfigTree::Options options = tree->options();
+  options.seed = 9;
+  auto copy = tree->relocated("experiment/experiment", "experiment", options);
+  copy->instantiate();
+  ASSERT_NE(copy->get<Experiment>("experiment"), nullptr);
+  EXPECT_EQ(copy->find("experiment")->type_name(), "experiment/online_learning");
+  // References from outside the moved subtree now point into the copy's own objects.
+  Configurable* noise = copy->find("noise");
+  Configurable* discretizer = copy->find("experiment/agent/policy/discretizer");
+  ASSERT_NE(discretizer, nullptr);
+  EXPECT_EQ(noise->configuration().object<Configurable>("discretizer"), discretizer);
+  EXPECT_EQ(noise->configuration().object<Configurable>("pub_sub_ou_state"), copy->find("experiment/state"));
+  EXPECT_NE(discretizer, tree->find("experiment/experiment/agent/policy/discretizer"));
+  EXPECT_EQ(discretizer->path(), "experiment/agent/policy/discretizer");
+  EXPECT_EQ(copy->seed(), 9u);
+  // The copy is the configuration as written: nothing the first instantiation added is copied,
+  // and its dump is that of the prototype as the experiment.
+  const std::string dump = copy->dump();
+  EXPECT_EQ(dump.find("experiment/multi"), std::string::npos) << dump;
+  EXPECT_NE(dump.find("max: experiment/environment/task/action_max"), std::string::npos) << dump;
+  EXPECT_NE(dump.find("seed: 9"), std::string::npos) << dump;
+  EXPECT_THROW(tree->relocated("experiment/nothing", "experiment", options), ConfigError);
+}
+
 TEST(MultiExperiment, ReportsConfigurationErrorsOfTheInstances) {
   const std::string e = testing::build_error(R"(
 experiment:
