@@ -1,0 +1,319 @@
+// representation/parameterized/linear (algorithm facts B.2): reads, updates, initialisation,
+// storage modes, reset, clamping, save/load and memory use.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numeric>
+
+#include "grl/representations/representation.h"
+#include "support/test_util.h"
+
+namespace grl {
+namespace {
+
+constexpr int64_t kSparseMemory = 8388608;  // 2^23: stored sparsely
+constexpr int64_t kDenseMemory = 1000;      // stored densely
+
+std::unique_ptr<ConfigTree> linear(const std::string& params, uint64_t seed = 0) {
+  return testing::build("r:\n  type: representation/parameterized/linear\n" + params, seed);
+}
+
+std::unique_ptr<ConfigTree> linear_memory(int64_t memory, const std::string& more = "",
+                                          uint64_t seed = 0) {
+  return linear("  memory: " + std::to_string(memory) + "\n" + more, seed);
+}
+
+ParameterizedRepresentation& rep(const ConfigTree& tree) {
+  auto* r = tree.get<ParameterizedRepresentation>("r");
+  EXPECT_NE(r, nullptr);
+  return *r;
+}
+
+Projection binary(std::initializer_list<int64_t> indices) {
+  Projection p;
+  p.set_index(indices.size());
+  std::copy(indices.begin(), indices.end(), p.indices.begin());
+  return p;
+}
+
+Projection weighted(std::initializer_list<int64_t> indices, std::initializer_list<double> weights) {
+  Projection p;
+  p.set_weighted(indices.size());
+  std::copy(indices.begin(), indices.end(), p.indices.begin());
+  std::copy(weights.begin(), weights.end(), p.weights.begin());
+  return p;
+}
+
+Projection dense(std::initializer_list<double> values) {
+  Projection p;
+  p.set_dense(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double v : values) p.dense[i++] = v;
+  return p;
+}
+
+double value_at(const Representation& r, int64_t index) { return r.value(binary({index})); }
+
+// Parameters 0, 1, 2, ... so that reads are easy to compute.
+void set_ramp(ParameterizedRepresentation& r) {
+  Vector params(static_cast<Eigen::Index>(r.size()));
+  std::iota(params.data(), params.data() + params.size(), 0.0);
+  r.set_params(params);
+}
+
+TEST(LinearRepresentation, BinaryReadIsTheMeanOfTheIndexedParameters) {
+  auto tree = linear_memory(100);
+  auto& r = rep(*tree);
+  set_ramp(r);
+  EXPECT_DOUBLE_EQ(r.value(binary({3, 10, 20, 7})), (3 + 10 + 20 + 7) / 4.0);
+  EXPECT_DOUBLE_EQ(r.value(binary({99})), 99.0);
+  Vector out;
+  r.read(binary({1, 2, 3}), &out);
+  ASSERT_EQ(out.size(), 1);
+  EXPECT_DOUBLE_EQ(out[0], 2.0);
+}
+
+TEST(LinearRepresentation, BinaryUpdateMovesThePredictionByExactlyDelta) {
+  for (int64_t memory : {kDenseMemory, kSparseMemory}) {
+    auto tree = linear_memory(memory);
+    auto& r = rep(*tree);
+    const Projection p = binary({5, 17, 230, 999, 42, 8, 600, 12});
+    const double before = r.value(p);
+    const double single = value_at(r, 17);
+    r.update(p, 0.37);
+    EXPECT_NEAR(r.value(p) - before, 0.37, 1e-12) << "memory " << memory;
+    // Every indexed parameter moved by delta (not delta / n).
+    EXPECT_NEAR(value_at(r, 17) - single, 0.37, 1e-12);
+    // write() moves alpha of the way to the target.
+    const double v = r.value(p);
+    r.write(p, Vector::Constant(1, 10.0), 0.25);
+    EXPECT_NEAR(r.value(p), v + 0.25 * (10.0 - v), 1e-12);
+    // Invalid indices (removed by a replacing trace) are skipped.
+    const double untouched = value_at(r, 3);
+    Projection q = binary({3, Projection::kInvalid});
+    q.indices[0] = Projection::kInvalid;
+    r.update(q, 1.0);
+    EXPECT_DOUBLE_EQ(value_at(r, 3), untouched);
+  }
+}
+
+TEST(LinearRepresentation, WeightedAndDenseReadsAreDotProductsAndUpdatesAreNormalised) {
+  auto tree = linear_memory(10);
+  auto& r = rep(*tree);
+  set_ramp(r);
+  // Weighted index projection: sum w_k phi_k.
+  const Projection w = weighted({2, 5, 9}, {0.5, 0.25, 1.0});
+  EXPECT_DOUBLE_EQ(r.value(w), 2 * 0.5 + 5 * 0.25 + 9 * 1.0);
+  r.update(w, 2.0);
+  EXPECT_NEAR(r.value(w), 11.25 + 2.0, 1e-12);
+  // Each parameter moved by phi_k delta / sum phi^2.
+  const double norm = 0.25 + 0.0625 + 1.0;
+  EXPECT_NEAR(value_at(r, 5), 5 + 0.25 * 2.0 / norm, 1e-12);
+  // Dense projection over the whole memory.
+  set_ramp(r);
+  const Projection d = dense({1, 0, 2, 0.5, 0, 0, 0, 0, 0, -1});
+  EXPECT_DOUBLE_EQ(r.value(d), 0 + 2 * 2 + 3 * 0.5 - 9);
+  r.update(d, -1.5);
+  EXPECT_NEAR(r.value(d), -3.5 - 1.5, 1e-12);
+  EXPECT_DOUBLE_EQ(value_at(r, 1), 1.0);  // zero features are not touched
+  // A tiny norm is floored at 0.001: the prediction moves by delta * norm / 0.001.
+  set_ramp(r);
+  const Projection tiny = weighted({4, 6}, {0.01, 0.01});
+  const double v = r.value(tiny);
+  r.update(tiny, 1.0);
+  EXPECT_NEAR(r.value(tiny) - v, 0.0002 / 0.001, 1e-12);
+}
+
+TEST(LinearRepresentation, InitialValuesAreUniformInTheInitRange) {
+  auto tree = linear_memory(kDenseMemory, "  init_min: [2]\n  init_max: [5]\n");
+  auto& r = rep(*tree);
+  const Vector p = r.params();
+  ASSERT_EQ(p.size(), kDenseMemory);
+  EXPECT_GE(p.minCoeff(), 2.0);
+  EXPECT_LT(p.maxCoeff(), 5.0);
+  EXPECT_LT(p.minCoeff(), 2.05);
+  EXPECT_GT(p.maxCoeff(), 4.95);
+  EXPECT_NEAR(p.mean(), 3.5, 5 * 3 / std::sqrt(12.0 * kDenseMemory));
+  const double var = (p.array() - p.mean()).square().mean();
+  EXPECT_NEAR(var, 9.0 / 12, 0.15);
+  // Quarters of the range are about equally full.
+  for (int q = 0; q < 4; ++q) {
+    const long n = (p.array() >= 2 + 0.75 * q && p.array() < 2.75 + 0.75 * q).count();
+    EXPECT_NEAR(n, 250, 5 * std::sqrt(1000 * 0.25 * 0.75)) << "quarter " << q;
+  }
+  // Per-output ranges.
+  auto two = linear_memory(50, "  outputs: 2\n  init_min: [0, 10]\n  init_max: [1, 11]\n");
+  Vector out;
+  for (int64_t k = 0; k < 50; ++k) {
+    rep(*two).read(binary({k}), &out);
+    ASSERT_EQ(out.size(), 2);
+    EXPECT_TRUE(out[0] >= 0 && out[0] < 1) << out[0];
+    EXPECT_TRUE(out[1] >= 10 && out[1] < 11) << out[1];
+  }
+}
+
+TEST(LinearRepresentation, InitialValuesAreReproducibleAndIndependentOfTouchOrder) {
+  auto a = linear_memory(kSparseMemory, "", 7), b = linear_memory(kSparseMemory, "", 7),
+       c = linear_memory(kSparseMemory, "", 8);
+  // a reads indices upwards; b first updates other entries, then reads downwards.
+  std::vector<double> va, vb;
+  for (int64_t k = 0; k < 200; ++k) va.push_back(value_at(rep(*a), k * 41943));
+  for (int64_t k = 0; k < 50; ++k) rep(*b).update(binary({kSparseMemory - 1 - k}), 0.5);
+  for (int64_t k = 199; k >= 0; --k) vb.push_back(value_at(rep(*b), k * 41943));
+  std::reverse(vb.begin(), vb.end());
+  EXPECT_EQ(va, vb);
+  // Another seed gives other values.
+  int same = 0;
+  for (int64_t k = 0; k < 200; ++k) same += value_at(rep(*c), k * 41943) == va[static_cast<size_t>(k)];
+  EXPECT_EQ(same, 0);
+  // The values are spread over [0, 1).
+  const double mean = std::accumulate(va.begin(), va.end(), 0.0) / va.size();
+  EXPECT_NEAR(mean, 0.5, 5 / std::sqrt(12.0 * 200));
+}
+
+TEST(LinearRepresentation, DenseAndSparseStorageGiveIdenticalValues) {
+  auto d = linear_memory(kDenseMemory, "  init_min: [-1]\n  init_max: [3]\n", 3);
+  auto s = linear_memory(kSparseMemory, "  init_min: [-1]\n  init_max: [3]\n", 3);
+  for (int64_t k = 0; k < kDenseMemory; ++k)
+    ASSERT_EQ(value_at(rep(*d), k), value_at(rep(*s), k)) << "index " << k;
+  // The same updates keep them identical.
+  Rng rng(11);
+  for (int i = 0; i < 500; ++i) {
+    Projection p = binary({0, 0, 0, 0});
+    for (int64_t& idx : p.indices) idx = static_cast<int64_t>(rng.integer(kDenseMemory));
+    const double delta = rng.uniform(-1, 1);
+    rep(*d).update(p, delta);
+    rep(*s).update(p, delta);
+    ASSERT_EQ(rep(*d).value(p), rep(*s).value(p));
+  }
+  for (int64_t k = 0; k < kDenseMemory; ++k) ASSERT_EQ(value_at(rep(*d), k), value_at(rep(*s), k));
+}
+
+TEST(LinearRepresentation, ResetRedrawsAndForgetsUpdates) {
+  for (int64_t memory : {kDenseMemory, kSparseMemory}) {
+    auto tree = linear_memory(memory);
+    auto& r = rep(*tree);
+    std::vector<double> initial;
+    for (int64_t k = 0; k < 100; ++k) initial.push_back(value_at(r, k));
+    r.update(binary({1, 2, 3}), 5.0);
+    r.reset(1);  // run 1: a new random stream
+    int same = 0;
+    for (int64_t k = 0; k < 100; ++k) same += value_at(r, k) == initial[static_cast<size_t>(k)];
+    EXPECT_EQ(same, 0) << "memory " << memory;
+    r.reset(0);  // run 0 again: the original values, without the update
+    for (int64_t k = 0; k < 100; ++k) ASSERT_EQ(value_at(r, k), initial[static_cast<size_t>(k)]);
+  }
+}
+
+TEST(LinearRepresentation, OutputsAreClampedToTheOutputRange) {
+  auto tree = linear_memory(10, "  output_min: [-1]\n  output_max: [1]\n");
+  auto& r = rep(*tree);
+  set_ramp(r);
+  EXPECT_DOUBLE_EQ(r.value(binary({5, 7})), 1.0);
+  Vector out;
+  r.read(binary({5, 7}), &out);
+  EXPECT_DOUBLE_EQ(out[0], 1.0);
+  EXPECT_DOUBLE_EQ(r.value(binary({0, 1})), 0.5);
+  r.update(binary({0}), -10);
+  EXPECT_DOUBLE_EQ(r.value(binary({0})), -1.0);
+  // Without `limit` the parameter itself is not clamped.
+  EXPECT_DOUBLE_EQ(r.params()[0], -10.0);
+  // With `limit` it is.
+  auto limited = linear_memory(10, "  output_min: [-1]\n  output_max: [1]\n  limit: 1\n");
+  rep(*limited).update(binary({0, 1}), 100);
+  EXPECT_DOUBLE_EQ(rep(*limited).params()[0], 1.0);
+  EXPECT_DOUBLE_EQ(rep(*limited).params()[1], 1.0);
+}
+
+TEST(LinearRepresentation, SaveAndLoadRoundTrip) {
+  const std::string dir = testing::temp_dir("linear-save");
+  for (int64_t memory : {kDenseMemory, kSparseMemory}) {
+    auto tree = linear_memory(memory, "  init_min: [-2]\n  init_max: [2]\n");
+    auto& r = rep(*tree);
+    r.update(binary({1, 500, 999}), 3.0);
+    r.update(binary({1, 2}), -1.0);
+    std::vector<double> saved;
+    for (int64_t k = 0; k < kDenseMemory; ++k) saved.push_back(value_at(r, k));
+    const std::string prefix = dir + "/m" + std::to_string(memory) + "-";
+    r.walk(Configuration{{"action", std::string("save")}, {"file", prefix}});
+    const std::string file = prefix + "_r.dat";
+    EXPECT_FALSE(testing::read_file(file).empty()) << file;
+    // Change it (and even re-draw everything), then load.
+    r.update(binary({1, 7}), 9.0);
+    r.reset(3);
+    r.walk(Configuration{{"action", std::string("load")}, {"file", prefix}});
+    for (int64_t k = 0; k < kDenseMemory; ++k)
+      ASSERT_EQ(value_at(r, k), saved[static_cast<size_t>(k)]) << "index " << k << " memory " << memory;
+    // A fresh object of the same configuration loads it too.
+    auto other = linear_memory(memory, "  init_min: [-2]\n  init_max: [2]\n", 99);
+    rep(*other).walk(Configuration{{"action", std::string("load")}, {"file", prefix}});
+    for (int64_t k = 0; k < kDenseMemory; ++k)
+      ASSERT_EQ(value_at(rep(*other), k), saved[static_cast<size_t>(k)]);
+  }
+  // A file of another configuration is refused with a clear message.
+  auto wrong = linear_memory(2000, "  init_min: [-2]\n  init_max: [2]\n");
+  try {
+    rep(*wrong).walk(Configuration{{"action", std::string("load")}, {"file", dir + "/m1000-"}});
+    FAIL() << "loading a file of another configuration should fail";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("another configuration"), std::string::npos) << e.what();
+  }
+  // A truncated file too.
+  const std::string good = testing::read_file(dir + "/m1000-_r.dat");
+  {
+    std::ofstream out(dir + "/cut-_r.dat", std::ios::binary);
+    out << good.substr(0, good.size() - 5);
+  }
+  auto fresh = linear_memory(kDenseMemory, "  init_min: [-2]\n  init_max: [2]\n");
+  EXPECT_THROW(rep(*fresh).walk(Configuration{{"action", std::string("load")}, {"file", dir + "/cut-"}}),
+               ConfigError);
+}
+
+TEST(LinearRepresentation, IndexOutsideTheMemoryAndNonFiniteUpdatesAreErrors) {
+  auto tree = linear_memory(100);
+  auto& r = rep(*tree);
+  try {
+    r.value(binary({5, 100}));
+    FAIL() << "index 100 of memory 100 should be refused";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the memory"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("r"), std::string::npos);
+  }
+  EXPECT_THROW(r.update(binary({5, 100}), 1.0), ConfigError);
+  EXPECT_THROW(r.update(binary({5}), kNaN), NumericError);
+  EXPECT_THROW(r.update(binary({5}), kInf), NumericError);
+}
+
+long rss_kb() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+TEST(LinearRepresentation, AHugeMemoryDoesNotAllocateItsParameters) {
+  const long before = rss_kb();
+  ASSERT_GT(before, 0);
+  auto tree = linear_memory(int64_t(1) << 26);  // 2^26 doubles would be 512 MB
+  auto& r = rep(*tree);
+  EXPECT_EQ(r.size(), size_t(1) << 26);
+  // Use it like a learner: a few thousand features read and updated.
+  Rng rng(5);
+  double sum = 0;
+  for (int i = 0; i < 5000; ++i) {
+    Projection p = binary({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+    for (int64_t& idx : p.indices) idx = static_cast<int64_t>(rng.integer(int64_t(1) << 26));
+    sum += r.value(p);
+    r.update(p, 0.01);
+  }
+  const long growth_mb = (rss_kb() - before) / 1024;
+  EXPECT_LT(growth_mb, 50) << "resident memory grew by " << growth_mb << " MB";
+  // The initial values are still U(0, 1) (a read of 16 features has standard deviation 0.072).
+  EXPECT_NEAR(sum / 5000, 0.5, 5 * 0.072 / std::sqrt(5000.0));
+}
+
+}  // namespace
+}  // namespace grl

@@ -1,0 +1,161 @@
+// trace/enumerated/replacing and trace/enumerated/accumulating (algorithm facts B.3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "grl/traces/trace.h"
+#include "support/test_util.h"
+
+namespace grl {
+namespace {
+
+constexpr double kGammaLambda = 0.97 * 0.65;  // 0.6305
+
+std::unique_ptr<ConfigTree> trace(const std::string& kind) {
+  return testing::build("t: {type: trace/enumerated/" + kind + "}\n");
+}
+
+Projection binary(std::vector<int64_t> indices) {
+  Projection p;
+  p.set_index(indices.size());
+  std::copy(indices.begin(), indices.end(), p.indices.begin());
+  return p;
+}
+
+// Entries from oldest to newest, identified by their first valid index.
+std::vector<const TraceEntry*> entries(const Trace& t) {
+  std::vector<const TraceEntry*> out;
+  for (size_t i = 0; i < t.size(); ++i) out.push_back(&t.entry(i));
+  return out;
+}
+
+// Weight of the entry holding `index` (NaN if none).
+double weight_of(const Trace& t, int64_t index) {
+  for (size_t i = 0; i < t.size(); ++i)
+    for (int64_t k : t.entry(i).projection.indices)
+      if (k == index) return t.entry(i).weight;
+  return kNaN;
+}
+
+TEST(ReplacingTrace, KeepsNineEntriesAtGammaLambda06305) {
+  auto tree = trace("replacing");
+  auto* t = tree->get<Trace>("t");
+  ASSERT_NE(t, nullptr);
+  for (int k = 0; k < 30; ++k) {
+    t->add(binary({10 * k, 10 * k + 1}), kGammaLambda);
+    // (gamma lambda)^n >= 0.01 for n <= 9.
+    EXPECT_EQ(t->size(), static_cast<size_t>(std::min(k + 1, 9))) << "after " << k + 1 << " adds";
+  }
+  // Newest entry weight 1; an entry k steps older has weight (gamma lambda)^k.
+  EXPECT_DOUBLE_EQ(weight_of(*t, 290), 1.0);
+  EXPECT_NEAR(weight_of(*t, 280), kGammaLambda, 1e-15);
+  // The oldest kept entry is the one added 8 adds before the newest: weight (gl)^8 = 0.0251,
+  // so a SARSA update (which multiplies by (gl) once more) gives it (gl)^9 = 0.0158.
+  EXPECT_NEAR(weight_of(*t, 210), std::pow(kGammaLambda, 8), 1e-14);
+  EXPECT_NEAR(std::pow(kGammaLambda, 9), 0.0158, 1e-4);
+  EXPECT_TRUE(std::isnan(weight_of(*t, 200)));  // dropped
+  // Stored decays.
+  for (const TraceEntry* e : entries(*t)) EXPECT_DOUBLE_EQ(e->decay, kGammaLambda);
+}
+
+TEST(AccumulatingTrace, KeepsNineteenEntriesAtGammaLambda06305) {
+  auto tree = trace("accumulating");
+  auto* t = tree->get<Trace>("t");
+  for (int k = 0; k < 40; ++k) t->add(binary({k}), kGammaLambda);
+  // (gamma lambda)^n >= 0.0001 for n <= 19.
+  EXPECT_EQ(t->size(), 19u);
+  EXPECT_DOUBLE_EQ(weight_of(*t, 39), 1.0);
+  EXPECT_NEAR(weight_of(*t, 21), std::pow(kGammaLambda, 18), 1e-15);
+  EXPECT_TRUE(std::isnan(weight_of(*t, 20)));
+}
+
+TEST(EnumeratedTrace, ClearedWhenTheDecayIsBelowTheThreshold) {
+  for (const char* kind : {"replacing", "accumulating"}) {
+    auto tree = trace(kind);
+    auto* t = tree->get<Trace>("t");
+    for (int k = 0; k < 5; ++k) t->add(binary({k}), 0.9);
+    ASSERT_EQ(t->size(), 5u);
+    // lambda = 0: decay 0 clears the trace; only the new entry remains.
+    t->add(binary({100}), 0.0);
+    ASSERT_EQ(t->size(), 1u) << kind;
+    EXPECT_EQ(t->entry(0).projection.indices, std::vector<int64_t>{100});
+    EXPECT_DOUBLE_EQ(t->entry(0).weight, 1.0);
+    t->add(binary({101}), 0.0);
+    EXPECT_EQ(t->size(), 1u);
+    t->clear();
+    EXPECT_EQ(t->size(), 0u);
+  }
+  // Between the two thresholds (0.0001 <= decay < 0.01) only the replacing trace clears.
+  auto r = trace("replacing"), a = trace("accumulating");
+  for (auto* t : {r->get<Trace>("t"), a->get<Trace>("t")}) {
+    t->add(binary({1}), 0.9);
+    t->add(binary({2}), 0.9);
+    t->add(binary({3}), 0.005);
+  }
+  EXPECT_EQ(r->get<Trace>("t")->size(), 1u);
+  // The accumulating trace keeps the older entries (total decay 0.9 * 0.9 * 0.005 = 0.00405 is
+  // above 0.0001): weights 0.005 and 0.9 * 0.005 = 0.0045.
+  auto* acc = a->get<Trace>("t");
+  EXPECT_EQ(acc->size(), 3u);
+  EXPECT_NEAR(weight_of(*acc, 2), 0.005, 1e-15);
+  EXPECT_NEAR(weight_of(*acc, 1), 0.0045, 1e-15);
+}
+
+TEST(ReplacingTrace, RemovesSharedIndicesFromOlderEntries) {
+  auto tree = trace("replacing");
+  auto* t = tree->get<Trace>("t");
+  t->add(binary({1, 2, 3, 4}), 0.5);
+  t->add(binary({3, 4, 5, 6}), 0.5);
+  t->add(binary({6, 7, 1, 8}), 0.5);
+  ASSERT_EQ(t->size(), 3u);
+  const int64_t X = Projection::kInvalid;
+  // A feature keeps only its latest occurrence.
+  EXPECT_EQ(t->entry(0).projection.indices, (std::vector<int64_t>{X, 2, X, X}));
+  EXPECT_EQ(t->entry(1).projection.indices, (std::vector<int64_t>{3, 4, 5, X}));
+  EXPECT_EQ(t->entry(2).projection.indices, (std::vector<int64_t>{6, 7, 1, 8}));
+  EXPECT_DOUBLE_EQ(t->entry(0).weight, 0.25);
+  EXPECT_DOUBLE_EQ(t->entry(1).weight, 0.5);
+  EXPECT_DOUBLE_EQ(t->entry(2).weight, 1.0);
+  // Eligibility per feature = sum over entries holding it of weight: at most 1 for replacing.
+  std::map<int64_t, double> eligibility;
+  for (const TraceEntry* e : entries(*t))
+    for (int64_t k : e->projection.indices)
+      if (k != X) eligibility[k] += e->weight;
+  for (const auto& [k, e] : eligibility) EXPECT_LE(e, 1.0) << "feature " << k;
+  EXPECT_DOUBLE_EQ(eligibility[1], 1.0);
+  EXPECT_DOUBLE_EQ(eligibility[3], 0.5);
+  EXPECT_DOUBLE_EQ(eligibility[2], 0.25);
+}
+
+TEST(AccumulatingTrace, KeepsSharedIndicesSoEligibilitiesAdd) {
+  auto tree = trace("accumulating");
+  auto* t = tree->get<Trace>("t");
+  t->add(binary({1, 2}), 0.5);
+  t->add(binary({2, 3}), 0.5);
+  t->add(binary({2, 1}), 0.5);
+  ASSERT_EQ(t->size(), 3u);
+  EXPECT_EQ(t->entry(0).projection.indices, (std::vector<int64_t>{1, 2}));
+  double e2 = 0;
+  for (const TraceEntry* e : entries(*t))
+    for (int64_t k : e->projection.indices) e2 += k == 2 ? e->weight : 0;
+  EXPECT_DOUBLE_EQ(e2, 0.25 + 0.5 + 1.0);
+}
+
+TEST(EnumeratedTrace, ManyEntriesGrowTheQueueWithoutLosingOrder) {
+  // decay 0.999: thousands of entries before the accumulating cutoff; the ring must grow.
+  auto tree = trace("accumulating");
+  auto* t = tree->get<Trace>("t");
+  for (int k = 0; k < 3000; ++k) t->add(binary({k}), 0.999);
+  ASSERT_EQ(t->size(), 3000u);  // 0.999^3000 = 0.0497 > 0.0001
+  for (size_t i = 0; i < t->size(); ++i) {
+    ASSERT_EQ(t->entry(i).projection.indices[0], static_cast<int64_t>(i));
+    ASSERT_NEAR(t->entry(i).weight, std::pow(0.999, 2999 - static_cast<double>(i)), 1e-9);
+  }
+  // A reset clears it.
+  t->reset(0);
+  EXPECT_EQ(t->size(), 0u);
+}
+
+}  // namespace
+}  // namespace grl
