@@ -1,0 +1,109 @@
+// SparseMap (include/grl/core/sparse_map.h) against std::unordered_map.
+#include <gtest/gtest.h>
+
+#include <unordered_map>
+
+#include "grl/core/rng.h"
+#include "grl/core/sparse_map.h"
+
+namespace grl {
+namespace {
+
+TEST(SparseMap, InsertAndFind) {
+  SparseMap<double> m;
+  EXPECT_EQ(m.size(), 0u);
+  EXPECT_EQ(m.find(5), nullptr);
+  bool created = false;
+  m.insert(5, 1.5, &created) += 1;
+  EXPECT_TRUE(created);
+  ASSERT_NE(m.find(5), nullptr);
+  EXPECT_DOUBLE_EQ(*m.find(5), 2.5);
+  // Inserting an existing key keeps its value.
+  EXPECT_DOUBLE_EQ(m.insert(5, 100, &created), 2.5);
+  EXPECT_FALSE(created);
+  int calls = 0;
+  m.insert_with(5, [&] { ++calls; return 0.0; });
+  EXPECT_EQ(calls, 0);  // make() only runs for new keys
+  m.insert_with(6, [&] { ++calls; return 7.0; });
+  EXPECT_EQ(calls, 1);
+  EXPECT_DOUBLE_EQ(*m.find(6), 7.0);
+  EXPECT_EQ(m.size(), 2u);
+  // Key 0 and large keys are ordinary keys.
+  m.insert(0, -1);
+  m.insert(int64_t(1) << 40, 3);
+  EXPECT_DOUBLE_EQ(*m.find(0), -1.0);
+  EXPECT_DOUBLE_EQ(*m.find(int64_t(1) << 40), 3.0);
+}
+
+TEST(SparseMap, GrowsAndKeepsEverythingLikeAnUnorderedMap) {
+  SparseMap<double> m;
+  const size_t initial = m.capacity();
+  std::unordered_map<int64_t, double> ref;
+  Rng rng(1);
+  for (int k = 0; k < 50000; ++k) {
+    const int64_t key = static_cast<int64_t>(rng.integer(200000));
+    const double v = rng.uniform();
+    m.insert(key, 0.0) += v;
+    ref[key] += v;
+    ASSERT_LE(2 * m.size(), m.capacity());  // load factor at most 1/2
+  }
+  EXPECT_GT(m.capacity(), initial);
+  EXPECT_EQ(m.size(), ref.size());
+  for (const auto& [key, value] : ref) {
+    const double* found = m.find(key);
+    ASSERT_NE(found, nullptr) << key;
+    ASSERT_EQ(*found, value) << key;
+  }
+  size_t visited = 0;
+  m.for_each([&](int64_t key, double value) {
+    ++visited;
+    EXPECT_EQ(ref.at(key), value);
+  });
+  EXPECT_EQ(visited, ref.size());
+  // Absent keys.
+  for (int64_t key = 200000; key < 201000; ++key) ASSERT_EQ(m.find(key), nullptr);
+  EXPECT_EQ(m.bytes(), m.capacity() * sizeof(std::pair<int64_t, double>));
+  m.clear();
+  EXPECT_EQ(m.size(), 0u);
+  EXPECT_EQ(m.find(ref.begin()->first), nullptr);
+}
+
+TEST(SparseMap, SumUsesInitForAbsentKeysAndSkipsNegativeOnes) {
+  SparseMap<double> m;
+  m.insert(1, 10);
+  m.insert(2, 20);
+  const int64_t keys[] = {1, 2, 3, -1, 1};
+  auto init = [](int64_t k) { return 0.5 * static_cast<double>(k); };
+  EXPECT_DOUBLE_EQ(m.sum(keys, 5, init), 10 + 20 + 1.5 + 10);
+  EXPECT_EQ(m.size(), 2u);  // sum does not insert
+  EXPECT_EQ(m.find(3), nullptr);
+}
+
+TEST(SparseMap, AddInsertsInitThenAdds) {
+  SparseMap<double> m;
+  m.insert(1, 10);
+  const int64_t keys[] = {1, 4, -1, 4};
+  m.add(keys, 4, 2.0, [](int64_t k) { return 100.0 * static_cast<double>(k); });
+  EXPECT_DOUBLE_EQ(*m.find(1), 12.0);
+  EXPECT_DOUBLE_EQ(*m.find(4), 404.0);  // init 400, then + 2 twice
+  EXPECT_EQ(m.size(), 2u);
+  // Many adds across growth.
+  SparseMap<double> big;
+  std::unordered_map<int64_t, double> ref;
+  Rng rng(2);
+  std::vector<int64_t> batch(16);
+  for (int k = 0; k < 5000; ++k) {
+    for (int64_t& key : batch) key = static_cast<int64_t>(rng.integer(1u << 26));
+    big.add(batch.data(), batch.size(), 0.25, [](int64_t key) { return static_cast<double>(key % 7); });
+    for (int64_t key : batch) {
+      auto [it, inserted] = ref.emplace(key, static_cast<double>(key % 7));
+      it->second += 0.25;
+    }
+    ASSERT_EQ(big.sum(batch.data(), batch.size(), [](int64_t) { return -1e9; }),
+              [&] { double s = 0; for (int64_t key : batch) s += ref.at(key); return s; }());
+  }
+  EXPECT_EQ(big.size(), ref.size());
+}
+
+}  // namespace
+}  // namespace grl
