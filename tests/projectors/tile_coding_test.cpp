@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "grl/projectors/projector.h"
 #include "support/test_util.h"
@@ -93,6 +96,177 @@ TEST(TileCoding, BadWrappingIsAConfigurationError) {
   const std::string e = testing::build_error(
       "p:\n  type: projector/tile_coding\n  resolution: [0.3]\n  wrapping: [1.0]\n");
   EXPECT_NE(e.find("p: wrapping 1 of dimension 0 is not a multiple"), std::string::npos) << e;
+}
+
+// --- An independent implementation of the facts' algorithm (B.1), written for clarity ---------
+
+int64_t positive_mod(int64_t a, int64_t m) { return ((a % m) + m) % m; }
+
+std::vector<int64_t> reference_indices(const std::vector<double>& x, const std::vector<double>& resolution,
+                                       const std::vector<double>& wrapping, int tilings, int64_t memory) {
+  const size_t n = x.size();
+  std::vector<int64_t> q(n), w(n);
+  for (size_t i = 0; i < n; ++i) {
+    const double scale = tilings / resolution[i];
+    q[i] = static_cast<int64_t>(std::floor(x[i] * scale));
+    w[i] = static_cast<int64_t>(std::llround(wrapping[i] * scale));
+  }
+  std::vector<int64_t> out;
+  for (int j = 0; j < tilings; ++j) {
+    std::vector<int32_t> coords;
+    for (size_t i = 0; i < n; ++i) {
+      const int64_t b = static_cast<int64_t>(j) * static_cast<int64_t>(1 + 2 * i);
+      int64_t c = q[i] - positive_mod(q[i] - b, tilings);
+      if (w[i] != 0) c = positive_mod(c, w[i]);
+      coords.push_back(static_cast<int32_t>(c));
+    }
+    coords.push_back(j);
+    const uint32_t m = 0x5bd1e995;
+    uint32_t h = 449u ^ static_cast<uint32_t>(coords.size());
+    for (int32_t c : coords) {
+      uint32_t k = static_cast<uint32_t>(c);
+      k *= m;
+      k ^= k >> 24;
+      k *= m;
+      h *= m;
+      h ^= k;
+    }
+    h ^= h >> 13;
+    h *= m;
+    h ^= h >> 15;
+    out.push_back(static_cast<int64_t>(h % static_cast<uint64_t>(memory)));
+  }
+  return out;
+}
+
+std::string yaml_vector(const std::vector<double>& v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "[";
+  for (size_t i = 0; i < v.size(); ++i) os << (i ? ", " : "") << v[i];
+  os << "]";
+  return os.str();
+}
+
+TEST(TileCoding, OptimisedKernelMatchesAnIndependentImplementation) {
+  struct Config {
+    int tilings;
+    int64_t memory;
+    std::vector<double> resolution, wrapping;
+  };
+  const std::vector<Config> configs = {
+      {16, 8388608, {0.31415, 3.1415, 3}, {6.283, 0, 0}},  // the pendulum experiment
+      {1, 1000, {0.5}, {0}},
+      {7, 999983, {1, 2}, {0, 0}},
+      {16, 4096, {1, 1, 1}, {0.5, 0, 3}},  // a wrap of 8 tiles, below the number of tilings
+      {32, 12345, {0.1, 0.2, 0.3, 0.4, 0.5}, {0, 0.4, 0, 0, 0}},
+      {3, 67108864, {0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7}, {0, 0, 0, 0, 0, 0, 0, 0, 0}},  // generic kernel
+  };
+  Rng rng(17);
+  for (const Config& c : configs) {
+    std::vector<double> wrap = c.wrapping;
+    auto tree = tile_coder("  tilings: " + std::to_string(c.tilings) + "\n  memory: " + std::to_string(c.memory) +
+                           "\n  resolution: " + yaml_vector(c.resolution) + "\n  wrapping: " + yaml_vector(wrap) + "\n");
+    const auto& p = *tree->get<Projector>("p");
+    for (int k = 0; k < 300; ++k) {
+      std::vector<double> x;
+      Vector v(static_cast<Eigen::Index>(c.resolution.size()));
+      for (size_t i = 0; i < c.resolution.size(); ++i) {
+        x.push_back(rng.uniform(-20, 20));
+        v[static_cast<Eigen::Index>(i)] = x.back();
+      }
+      Projection out;
+      p.project(v, &out);
+      ASSERT_EQ(out.indices, reference_indices(x, c.resolution, wrap, c.tilings, c.memory))
+          << "tilings " << c.tilings << " memory " << c.memory << " input " << yaml_vector(x);
+    }
+  }
+}
+
+TEST(TileCoding, ActionVariantsEqualProjectingTheJoinedInput) {
+  for (const char* safe : {"0", "1", "2"}) {
+    auto tree = tile_coder(std::string("  tilings: 16\n  memory: 100003\n  safe: ") + safe +
+                           "\n  resolution: [0.31415, 3.1415, 3]\n  wrapping: [6.283, 0, 0]\n");
+    const auto& p = *tree->get<Projector>("p");
+    Vector obs(2);
+    obs << 2.5, -7.0;
+    std::vector<Vector> actions = {Vector::Constant(1, -3), Vector::Constant(1, 0), Vector::Constant(1, 3)};
+    std::vector<Projection> out;
+    p.project(obs, actions, &out);
+    ASSERT_GE(out.size(), 3u);
+    for (size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(out[k].indices, indices(p, {2.5, -7.0, actions[k][0]})) << "safe " << safe << " action " << k;
+    }
+  }
+}
+
+TEST(TileCoding, RepeatedAndInterleavedInputsGiveTheSameIndicesAsAFreshProjector) {
+  // More distinct inputs than the projection cache holds, in an interleaved order.
+  const std::string params = "  tilings: 16\n  memory: 8388608\n  resolution: [0.31415, 3.1415, 3]\n  wrapping: [6.283, 0, 0]\n";
+  auto tree = tile_coder(params);
+  const auto& p = *tree->get<Projector>("p");
+  std::vector<std::vector<int64_t>> expected;
+  for (int v = 0; v < 12; ++v) {
+    auto fresh = tile_coder(params);
+    expected.push_back(indices(*fresh->get<Projector>("p"), {0.1 * v, 1.0, v % 3 - 1.0}));
+  }
+  for (int k = 0; k < 100; ++k) {
+    const int v = (k * 7) % 12;
+    ASSERT_EQ(indices(p, {0.1 * v, 1.0, v % 3 - 1.0}), expected[static_cast<size_t>(v)]) << "call " << k;
+  }
+  // Inputs one ulp apart on either side of a tile boundary are not confused.
+  const double scale = 16 / 0.31415;
+  double edge = 5 / scale;
+  while (std::floor(edge * scale) < 5) edge = std::nextafter(edge, kInf);
+  const double below = std::nextafter(edge, -kInf);
+  const auto a = indices(p, {below, 1.0, 0.0}), b = indices(p, {edge, 1.0, 0.0});
+  EXPECT_NE(a, b);
+  auto fresh_a = tile_coder(params), fresh_b = tile_coder(params);
+  EXPECT_EQ(a, indices(*fresh_a->get<Projector>("p"), {below, 1.0, 0.0}));
+  EXPECT_EQ(b, indices(*fresh_b->get<Projector>("p"), {edge, 1.0, 0.0}));
+  EXPECT_EQ(indices(p, {below, 1.0, 0.0}), a);
+}
+
+TEST(TileCoding, ResetClearsCollisionClaims) {
+  const std::string params = "  tilings: 4\n  memory: 16\n  safe: 1\n  resolution: [1]\n";
+  // Find an input B whose indices depend on whether A claimed slots first.
+  auto claimed_first = [&](double a, double b) {
+    auto tree = tile_coder(params);
+    indices(*tree->get<Projector>("p"), {a});
+    return indices(*tree->get<Projector>("p"), {b});
+  };
+  auto alone = [&](double b) {
+    auto tree = tile_coder(params);
+    return indices(*tree->get<Projector>("p"), {b});
+  };
+  double b = 0;
+  for (double candidate = 5.5; candidate < 200; candidate += 1) {
+    if (claimed_first(0.5, candidate) != alone(candidate)) {
+      b = candidate;
+      break;
+    }
+  }
+  ASSERT_NE(b, 0) << "no colliding input found";
+  auto tree = tile_coder(params);
+  auto* p = tree->get<Projector>("p");
+  indices(*p, {0.5});
+  EXPECT_EQ(indices(*p, {b}), claimed_first(0.5, b));
+  p->reset(1);
+  EXPECT_EQ(indices(*p, {b}), alone(b));
+}
+
+TEST(TileCoding, ExtremeInputsStayInsideTheMemory) {
+  auto tree = tile_coder("  tilings: 16\n  memory: 1000\n  resolution: [0.1, 1]\n  wrapping: [0, 0]\n");
+  const auto& p = *tree->get<Projector>("p");
+  for (double x : {kNaN, kInf, -kInf, 1e300, -1e300}) {
+    const auto idx = indices(p, {x, 0.5});
+    ASSERT_EQ(idx.size(), 16u);
+    for (int64_t i : idx) EXPECT_TRUE(i >= 0 && i < 1000) << x;
+  }
+  Projection out;
+  Vector wrong(3);
+  wrong << 1, 2, 3;
+  EXPECT_THROW(p.project(wrong, &out), ConfigError);
 }
 
 }  // namespace
