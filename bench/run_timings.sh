@@ -5,7 +5,8 @@
 #   bench/run_timings.sh [BUILD_DIR]          (default build/release; build it with
 #                                              cmake --preset release -DGRL_BUILD_BENCH=ON)
 # Environment: REPEAT (runs per experiment, default 3), SARSA_TRIALS (default 11000),
-# RANDOM_TRIALS (default 50000), BENCH=0 to skip grl_bench, BENCH_MIN_TIME (default 0.5 s).
+# RANDOM_TRIALS (default 50000), BENCH=0 to skip grl_bench, BENCH_FILTER (default Core: the
+# benchmarks of bench/core_bench.cpp), BENCH_MIN_TIME (default 0.5 s).
 #
 # The machine may be shared: the script prints the load before and after, and reports rates per
 # second of user CPU time next to rates per wall-clock second.
@@ -67,7 +68,8 @@ run startup_2^26 cfg/pendulum/sarsa_tc.yaml 1 100 experiment/agent/policy/projec
 
 if [[ ${BENCH:-1} != 0 && -x $bench ]]; then
   echo "## grl_bench (Time = wall clock per item, CPU = user+system CPU per item)"
-  "$bench" --benchmark_min_time="${BENCH_MIN_TIME:-0.5}" 2>&1 | grep -v '^\*\*\*WARNING'
+  "$bench" --benchmark_filter="${BENCH_FILTER:-Core}" --benchmark_min_time="${BENCH_MIN_TIME:-0.5}" 2>&1 |
+    grep -v '^\*\*\*WARNING'
   echo
 fi
 
