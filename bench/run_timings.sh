@@ -44,6 +44,10 @@ run() {
       "$grld" -q -s 1 "$root/$cfg" "experiment/trials=$trials" "experiment/output=" "$@")
     read -r wall user peak_kb < "$tmp/time"
     awk -v n="$name" -v i="$i" -v w="$wall" -v u="$user" -v m="$peak_kb" -v s="$steps" 'BEGIN {
+      if (s == 0) {  # a start-up measurement: no rates
+        printf "%-22s %3d %9.2f %9.2f %9.1f %12s %12s %10s\n", n, i, w, u, m / 1024, "-", "-", "-"
+        exit
+      }
       uu = (u > 0 ? u : 0.01)
       printf "%-22s %3d %9.2f %9.2f %9.1f %12.0f %12.0f %10.0f\n", n, i, w, u, m / 1024, s / w, s / uu, uu * 1e9 / s
     }'
@@ -63,8 +67,8 @@ echo "## cfg/pendulum/random.yaml, $random_trials trials = $random_steps steps"
 run random cfg/pendulum/random.yaml "$random_trials" "$random_steps"
 
 # Start-up with a 2^26-entry tile-coding table and linear representation: one episode.
-echo "## cfg/pendulum/sarsa_tc.yaml with memory 2^26 (67108864), 1 trial = 100 steps"
-run startup_2^26 cfg/pendulum/sarsa_tc.yaml 1 100 experiment/agent/policy/projector/memory=67108864
+echo "## cfg/pendulum/sarsa_tc.yaml with memory 2^26 (67108864), 1 trial (start-up + 100 steps)"
+run startup_2^26 cfg/pendulum/sarsa_tc.yaml 1 0 experiment/agent/policy/projector/memory=67108864
 
 if [[ ${BENCH:-1} != 0 && -x $bench ]]; then
   echo "## grl_bench (Time = wall clock per item, CPU = user+system CPU per item)"
