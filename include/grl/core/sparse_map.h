@@ -4,6 +4,7 @@
 // not allocate; inserts allocate only when the table doubles.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
