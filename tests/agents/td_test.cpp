@@ -19,7 +19,8 @@ class ClockPolicy : public Policy {
     out->type = ActionType::kGreedy;
   }
 };
-GRL_REGISTER_TYPE(ClockPolicy, "mapping/policy/comp_test_clock", "Test-only: action = [time, obs0]");
+GRL_REGISTER_TYPE(ClockPolicy, "mapping/policy/comp_test_clock",
+                  "Test-only: action = [time, obs0]");
 
 class RecordingPredictor : public Predictor {
  public:
@@ -28,7 +29,8 @@ class RecordingPredictor : public Predictor {
   std::vector<Transition> transitions;
   int finalized = 0;
 };
-GRL_REGISTER_TYPE(RecordingPredictor, "predictor/comp_test_recorder", "Test-only: records transitions");
+GRL_REGISTER_TYPE(RecordingPredictor, "predictor/comp_test_recorder",
+                  "Test-only: records transitions");
 
 Observation obs(double x) {
   Observation o;
@@ -53,7 +55,7 @@ TEST(TdAgent, PassesEachTransitionWithTheNextActionToThePredictor) {
   Action a;
   agent->start(obs(10), &a);
   EXPECT_EQ(rec->finalized, 1);  // traces are cleared at every episode start
-  EXPECT_EQ(a.v, vec2(0, 10));    // the policy sees time 0
+  EXPECT_EQ(a.v, vec2(0, 10));   // the policy sees time 0
   EXPECT_TRUE(rec->transitions.empty());
   agent->step(0.5, obs(11), -1.0, &a);
   EXPECT_EQ(a.v, vec2(0.5, 11));
@@ -92,7 +94,8 @@ TEST(TdAgent, PassesEachTransitionWithTheNextActionToThePredictor) {
 }
 
 TEST(FixedAgent, ActsWithThePolicyAndItsClock) {
-  auto tree = testing::build("agent: {type: agent/fixed, policy: {type: mapping/policy/comp_test_clock}}\n");
+  auto tree = testing::build(
+      "agent: {type: agent/fixed, policy: {type: mapping/policy/comp_test_clock}}\n");
   auto* agent = tree->get<Agent>("agent");
   Action a;
   agent->start(obs(1), &a);
@@ -106,7 +109,8 @@ TEST(FixedAgent, ActsWithThePolicyAndItsClock) {
 }
 
 TEST(TdAgent, RequiresAPolicyAndAPredictor) {
-  const std::string e = testing::build_error("agent: {type: agent/td, policy: {type: mapping/policy/comp_test_clock}}\n");
+  const std::string e = testing::build_error(
+      "agent: {type: agent/td, policy: {type: mapping/policy/comp_test_clock}}\n");
   EXPECT_NE(e.find("predictor"), std::string::npos) << e;
 }
 

@@ -1,11 +1,12 @@
 // The random streams (include/grl/core/rng.h): distributions, stream derivation, and the
 // generator against an independent implementation of splitmix64 / xoshiro256** / FNV-1a.
+#include "grl/core/rng.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
-#include "grl/core/rng.h"
 #include "support/test_util.h"
 
 namespace grl {
@@ -89,7 +90,8 @@ TEST(Rng, IntegerIsUniformAndInRange) {
       ++counts[i];
     }
     const double p = 1.0 / static_cast<double>(n);
-    for (int c : counts) EXPECT_NEAR(c / double(draws), p, 5 * std::sqrt(p * (1 - p) / draws)) << "n " << n;
+    for (int c : counts)
+      EXPECT_NEAR(c / double(draws), p, 5 * std::sqrt(p * (1 - p) / draws)) << "n " << n;
   }
   // A large n that is not a power of two: the top half is reached as often as the bottom.
   const uint64_t big = (uint64_t(1) << 63) + 12345;
@@ -100,7 +102,8 @@ TEST(Rng, IntegerIsUniformAndInRange) {
 
 TEST(Rng, StreamsDifferByPathRunAndSeed) {
   std::set<uint64_t> seeds;
-  for (const char* path : {"experiment/agent", "experiment/agent/policy", "experiment/environment", "a", "b"})
+  for (const char* path :
+       {"experiment/agent", "experiment/agent/policy", "experiment/environment", "a", "b"})
     for (uint64_t run = 0; run < 4; ++run)
       for (uint64_t seed : {0ULL, 1ULL, 2ULL}) seeds.insert(stream_seed(seed, path, run));
   EXPECT_EQ(seeds.size(), 5u * 4 * 3);
@@ -120,7 +123,8 @@ TEST(Rng, StreamsDifferByPathRunAndSeed) {
 }
 
 TEST(Rng, ObjectStreamsFollowPathAndRun) {
-  auto tree = testing::build("a: {type: random_generator/uniform}\nb: {type: random_generator/uniform}\n", 9);
+  auto tree = testing::build(
+      "a: {type: random_generator/uniform}\nb: {type: random_generator/uniform}\n", 9);
   Configurable* a = tree->find("a");
   Configurable* b = tree->find("b");
   const double a0 = a->rng().uniform();

@@ -1,10 +1,11 @@
 // SparseMap (include/grl/core/sparse_map.h) against std::unordered_map.
+#include "grl/core/sparse_map.h"
+
 #include <gtest/gtest.h>
 
 #include <unordered_map>
 
 #include "grl/core/rng.h"
-#include "grl/core/sparse_map.h"
 
 namespace grl {
 namespace {
@@ -22,9 +23,15 @@ TEST(SparseMap, InsertAndFind) {
   EXPECT_DOUBLE_EQ(m.insert(5, 100, &created), 2.5);
   EXPECT_FALSE(created);
   int calls = 0;
-  m.insert_with(5, [&] { ++calls; return 0.0; });
+  m.insert_with(5, [&] {
+    ++calls;
+    return 0.0;
+  });
   EXPECT_EQ(calls, 0);  // make() only runs for new keys
-  m.insert_with(6, [&] { ++calls; return 7.0; });
+  m.insert_with(6, [&] {
+    ++calls;
+    return 7.0;
+  });
   EXPECT_EQ(calls, 1);
   EXPECT_DOUBLE_EQ(*m.find(6), 7.0);
   EXPECT_EQ(m.size(), 2u);
@@ -94,13 +101,17 @@ TEST(SparseMap, AddInsertsInitThenAdds) {
   std::vector<int64_t> batch(16);
   for (int k = 0; k < 5000; ++k) {
     for (int64_t& key : batch) key = static_cast<int64_t>(rng.integer(1u << 26));
-    big.add(batch.data(), batch.size(), 0.25, [](int64_t key) { return static_cast<double>(key % 7); });
+    big.add(batch.data(), batch.size(), 0.25,
+            [](int64_t key) { return static_cast<double>(key % 7); });
     for (int64_t key : batch) {
       auto [it, inserted] = ref.emplace(key, static_cast<double>(key % 7));
       it->second += 0.25;
     }
-    ASSERT_EQ(big.sum(batch.data(), batch.size(), [](int64_t) { return -1e9; }),
-              [&] { double s = 0; for (int64_t key : batch) s += ref.at(key); return s; }());
+    ASSERT_EQ(big.sum(batch.data(), batch.size(), [](int64_t) { return -1e9; }), [&] {
+      double s = 0;
+      for (int64_t key : batch) s += ref.at(key);
+      return s;
+    }());
   }
   EXPECT_EQ(big.size(), ref.size());
 }

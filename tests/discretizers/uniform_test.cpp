@@ -26,7 +26,7 @@ TEST(UniformDiscretizer, EvenlySpacedPointsWithTheFirstDimensionFastest) {
   auto tree = discretizer("  min: [-1, 0]\n  max: [1, 10]\n  steps: [3, 2]\n");
   auto* d = tree->get<Discretizer>("d");
   ASSERT_NE(d, nullptr);
-  const std::vector<Vector> expected = {vec({-1, 0}), vec({0, 0}),  vec({1, 0}),
+  const std::vector<Vector> expected = {vec({-1, 0}),  vec({0, 0}),  vec({1, 0}),
                                         vec({-1, 10}), vec({0, 10}), vec({1, 10})};
   EXPECT_EQ(d->size(), 6u);
   EXPECT_EQ(d->options(vec({0, 0})), expected);
@@ -50,10 +50,10 @@ TEST(UniformDiscretizer, DiscretizePicksTheNearestPointFirstOnTies) {
   auto tree = discretizer("  min: [-1, 0]\n  max: [1, 10]\n  steps: [3, 2]\n");
   auto* d = tree->get<Discretizer>("d");
   EXPECT_EQ(d->discretize(vec({-0.9, 1})), 0u);
-  EXPECT_EQ(d->discretize(vec({0.2, 9})), 4u);    // (0, 10)
-  EXPECT_EQ(d->discretize(vec({5, -5})), 2u);     // outside: clamps to the nearest, (1, 0)
-  EXPECT_EQ(d->discretize(vec({0.5, 6})), 4u);    // tie 0 / 1 on the first dimension: 0
-  EXPECT_EQ(d->discretize(vec({-0.5, 5})), 0u);   // ties on both: (-1, 0)
+  EXPECT_EQ(d->discretize(vec({0.2, 9})), 4u);   // (0, 10)
+  EXPECT_EQ(d->discretize(vec({5, -5})), 2u);    // outside: clamps to the nearest, (1, 0)
+  EXPECT_EQ(d->discretize(vec({0.5, 6})), 4u);   // tie 0 / 1 on the first dimension: 0
+  EXPECT_EQ(d->discretize(vec({-0.5, 5})), 0u);  // ties on both: (-1, 0)
   // Every point maps to itself.
   const auto& points = d->options(vec({0, 0}));
   for (size_t k = 0; k < points.size(); ++k) EXPECT_EQ(d->discretize(points[k]), k);

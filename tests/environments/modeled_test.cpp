@@ -63,7 +63,8 @@ class ProbeTask : public Task {
  private:
   double start_ = 1, absorb_at_ = 1e9, timeout_ = 100;
 };
-GRL_REGISTER_TYPE(ProbeTask, "task/comp_test_probe", "Test-only task recording its arguments in the reward");
+GRL_REGISTER_TYPE(ProbeTask, "task/comp_test_probe",
+                  "Test-only task recording its arguments in the reward");
 
 std::string modeled_yaml(const std::string& env_extra, const std::string& task_extra = "") {
   return "environment:\n"
@@ -224,9 +225,9 @@ TEST(DynamicalModel, SubstepsOfControlStepOverIntegrationSteps) {
   // With x' = u the result is exact for any number of substeps, and time advances by the
   // control step.
   for (int steps : {1, 3, 10}) {
-    auto tree = testing::build(
-        "m:\n  type: model/dynamical\n  control_step: 0.2\n  integration_steps: " + std::to_string(steps) +
-        "\n  dynamics: {type: dynamics/comp_test_ramp}\n");
+    auto tree =
+        testing::build("m:\n  type: model/dynamical\n  control_step: 0.2\n  integration_steps: " +
+                       std::to_string(steps) + "\n  dynamics: {type: dynamics/comp_test_ramp}\n");
     auto* model = tree->get<Model>("m");
     Vector x(2), next;
     x << 1.0, 4.0;

@@ -3,6 +3,7 @@
 // rewards at chosen states, episode lengths, start states and provided ranges.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -79,8 +80,8 @@ TEST(PendulumDynamics, OneControlStepMatchesAnIndependentRk4) {
     State3 x;
     double u;
   };
-  for (const Case& c : {Case{{0.3, -1.2, 0.6}, 2.0}, Case{{kPi, 0, 0}, -3.0}, Case{{-2.0, 15.0, 1.5}, 0.7},
-                        Case{{0.0, 0.0, 0.0}, 0.0}}) {
+  for (const Case& c : {Case{{0.3, -1.2, 0.6}, 2.0}, Case{{kPi, 0, 0}, -3.0},
+                        Case{{-2.0, 15.0, 1.5}, 0.7}, Case{{0.0, 0.0, 0.0}, 0.0}}) {
     Vector next;
     const double tau = model->step(vec({c.x[0], c.x[1], c.x[2]}), vec({c.u}), &next);
     const State3 expected = rk4(c.x, c.u);
@@ -173,12 +174,12 @@ TEST(PendulumSwingup, RewardAtChosenStates) {
     task->evaluate(s, vec({u}), vec({theta, omega, t_next}), &r);
     return r;
   };
-  EXPECT_NEAR(reward(0, 0, 0), 0.0, 1e-12);                   // upright at rest: the best
-  EXPECT_NEAR(reward(kPi, 0, 0), -5 * kPi * kPi, 1e-9);       // hanging down
+  EXPECT_NEAR(reward(0, 0, 0), 0.0, 1e-12);              // upright at rest: the best
+  EXPECT_NEAR(reward(kPi, 0, 0), -5 * kPi * kPi, 1e-9);  // hanging down
   EXPECT_NEAR(reward(-kPi, 0, 0), -5 * kPi * kPi, 1e-9);
-  EXPECT_NEAR(reward(0, 0, 2), -4.0, 1e-12);                  // voltage costs u^2
-  EXPECT_NEAR(reward(0, 3, 0), -0.9, 1e-12);                  // 0.1 omega^2
-  EXPECT_NEAR(reward(-2.5, 0, 0), -5 * 6.25, 1e-9);           // |theta| = 2.5 from upright
+  EXPECT_NEAR(reward(0, 0, 2), -4.0, 1e-12);         // voltage costs u^2
+  EXPECT_NEAR(reward(0, 3, 0), -0.9, 1e-12);         // 0.1 omega^2
+  EXPECT_NEAR(reward(-2.5, 0, 0), -5 * 6.25, 1e-9);  // |theta| = 2.5 from upright
   EXPECT_NEAR(reward(4.0, 0, 0), -5 * std::pow(4.0 - 2 * kPi, 2), 1e-9);  // wraps past pi
   EXPECT_NEAR(reward(2 * kPi + 0.5, 1, -1), -5 * 0.25 - 0.1 - 1, 1e-9);
   // The reward is on the next state: the previous state does not matter.

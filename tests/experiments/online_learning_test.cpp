@@ -42,7 +42,8 @@ class CounterEnvironment : public Environment {
  private:
   int length_ = 3, test_ = 0, k_ = 0;
 };
-GRL_REGISTER_TYPE(CounterEnvironment, "environment/comp_test_counter", "Test-only fixed-length episodes");
+GRL_REGISTER_TYPE(CounterEnvironment, "environment/comp_test_counter",
+                  "Test-only fixed-length episodes");
 
 class CountingAgent : public Agent {
  public:
@@ -54,7 +55,8 @@ class CountingAgent : public Agent {
   void end(double tau, const Observation& obs, double reward) override {}
   int starts = 0, steps = 0;
 };
-GRL_REGISTER_TYPE(CountingAgent, "agent/comp_test_counting", "Test-only agent counting its episodes");
+GRL_REGISTER_TYPE(CountingAgent, "agent/comp_test_counting",
+                  "Test-only agent counting its episodes");
 
 // Pendulum dynamics that turn NaN once the time component reaches `time`.
 class NanDynamics : public Dynamics {
@@ -99,7 +101,8 @@ Rows without_wall_time(Rows rows) {
 std::string counter_yaml(const std::string& output, const std::string& params) {
   return "experiment:\n"
          "  type: experiment/online_learning\n"
-         "  output: " + output + "\n" + params +
+         "  output: " +
+         output + "\n" + params +
          "  environment: {type: environment/comp_test_counter, length: 3}\n"
          "  agent: {type: agent/comp_test_counting}\n"
          "  test_agent: {type: agent/comp_test_counting}\n";
@@ -121,8 +124,9 @@ Experimented run_yaml(const std::string& yaml, uint64_t seed = 0) {
 }
 
 // A configuration file with overrides (path=value), built and run in process.
-Experimented run_file(const std::string& file, const std::vector<std::pair<std::string, std::string>>& overrides,
-             uint64_t seed = 0, bool run = true) {
+Experimented run_file(const std::string& file,
+                      const std::vector<std::pair<std::string, std::string>>& overrides,
+                      uint64_t seed = 0, bool run = true) {
   ConfigTree::Options options;
   options.seed = seed;
   options.seed_given = true;
@@ -187,7 +191,8 @@ TEST(OnlineLearning, OutputLinesHaveColumnsOfWidth15AndAHeader) {
 
 TEST(OnlineLearning, TestTrialsAreAveragedAndStartWithTheirIndex) {
   const std::string dir = testing::temp_dir("ol-test-trials");
-  Experimented r = run_yaml(counter_yaml(dir + "/out", "  trials: 6\n  test_interval: 2\n  test_trials: 2\n"));
+  Experimented r =
+      run_yaml(counter_yaml(dir + "/out", "  trials: 6\n  test_interval: 2\n  test_trials: 2\n"));
   const auto& starts = r.tree->get<CounterEnvironment>("experiment/environment")->starts;
   EXPECT_EQ(starts, (std::vector<int>{0, 0, 1, 2, 0, 0, 1, 2}));
   const Rows rows = read_rows(dir + "/out-0.txt");
@@ -203,9 +208,9 @@ TEST(OnlineLearning, WithoutTestsEveryEpisodeIsLogged) {
   const Rows rows = read_rows(dir + "/out-0.txt");
   ASSERT_EQ(rows.size(), 5u);
   for (size_t i = 0; i < rows.size(); ++i) {
-    EXPECT_EQ(rows[i][0], static_cast<double>(i));      // trial = tt
-    EXPECT_EQ(rows[i][1], 3.0 * (i + 1));               // steps so far
-    EXPECT_DOUBLE_EQ(rows[i][2], 3.0);                  // learning episodes: reward 1 per step
+    EXPECT_EQ(rows[i][0], static_cast<double>(i));  // trial = tt
+    EXPECT_EQ(rows[i][1], 3.0 * (i + 1));           // steps so far
+    EXPECT_DOUBLE_EQ(rows[i][2], 3.0);              // learning episodes: reward 1 per step
   }
   EXPECT_EQ(r.tree->get<CountingAgent>("experiment/test_agent")->starts, 0);
   // test_interval 0: every episode is a test, no learning steps.
@@ -279,7 +284,8 @@ TEST(OnlineLearning, RunsHaveTheirOwnStreamsAndARunAloneEqualsItInAMultiRun) {
 
 TEST(OnlineLearning, OutputFilesAreNamedFromOutputRunAndIdentity) {
   const std::string dir = testing::temp_dir("ol-names");
-  Experimented r = run_yaml(counter_yaml(dir + "/sub/exp", "  trials: 2\n  runs: 2\n  run_offset: 3\n"));
+  Experimented r =
+      run_yaml(counter_yaml(dir + "/sub/exp", "  trials: 2\n  runs: 2\n  run_offset: 3\n"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/sub/exp.yaml"));  // the directory is created
   EXPECT_TRUE(std::filesystem::exists(dir + "/sub/exp-3.txt"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/sub/exp-4.txt"));
@@ -292,7 +298,8 @@ TEST(OnlineLearning, OutputFilesAreNamedFromOutputRunAndIdentity) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/sub/exp-3@7.txt"));
 }
 
-std::vector<std::pair<std::string, std::string>> quick_sarsa(const std::string& output, int trials) {
+std::vector<std::pair<std::string, std::string>> quick_sarsa(const std::string& output,
+                                                             int trials) {
   return {{"experiment/trials", std::to_string(trials)}, {"experiment/output", output}};
 }
 
@@ -337,8 +344,10 @@ TEST(OnlineLearning, SavedPolicyReproducesTheSavedTestReturn) {
   auto tests = quick_sarsa(dir + "/tests", 22);
   tests.push_back({"experiment/save_every", "test"});
   run_file(cfg, tests, 4);
-  EXPECT_TRUE(std::filesystem::exists(dir + "/tests-run0-trial10-_experiment_agent_policy_representation.dat"));
-  EXPECT_TRUE(std::filesystem::exists(dir + "/tests-run0-trial21-_experiment_agent_policy_representation.dat"));
+  EXPECT_TRUE(std::filesystem::exists(
+      dir + "/tests-run0-trial10-_experiment_agent_policy_representation.dat"));
+  EXPECT_TRUE(std::filesystem::exists(
+      dir + "/tests-run0-trial21-_experiment_agent_policy_representation.dat"));
   auto by_run = quick_sarsa(dir + "/byrun", 1);
   by_run.push_back({"experiment/test_interval", "0"});
   by_run.push_back({"experiment/load_file", dir + "/learn-run$run"});
@@ -395,7 +404,8 @@ TEST(OnlineLearning, NanFromTheEnvironmentIsReportedWithPathAndStep) {
 TEST(OnlineLearning, TestAgentIsRequiredWithTests) {
   const std::string e = testing::build_error(
       "experiment:\n  type: experiment/online_learning\n  test_interval: 10\n"
-      "  environment: {type: environment/comp_test_counter}\n  agent: {type: agent/comp_test_counting}\n");
+      "  environment: {type: environment/comp_test_counter}\n"
+      "  agent: {type: agent/comp_test_counting}\n");
   EXPECT_NE(e.find("test_agent"), std::string::npos) << e;
   EXPECT_NE(e.find("experiment"), std::string::npos) << e;
 }

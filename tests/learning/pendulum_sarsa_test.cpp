@@ -28,8 +28,8 @@ Rows read_rows(const std::string& file) {
 // Runs grld on the reference experiment with 330 episodes (300 learning + 30 test episodes)
 // and returns the output rows.
 Rows run_sarsa(int seed, const std::string& dir) {
-  const std::string command = testing::binary_path("grld") + " -q -s " + std::to_string(seed) + " " +
-                              testing::source_path("cfg/pendulum/sarsa_tc.yaml") +
+  const std::string command = testing::binary_path("grld") + " -q -s " + std::to_string(seed) +
+                              " " + testing::source_path("cfg/pendulum/sarsa_tc.yaml") +
                               " experiment/trials=330 experiment/output=" + dir + "/sarsa";
   std::string output;
   const int status = testing::run_command(command, &output);
@@ -46,10 +46,10 @@ TEST_P(PendulumSarsaLearning, GreedyReturnBetterThanMinus1100Within300Episodes) 
   double best = -1e300;
   std::vector<double> returns;
   for (size_t i = 0; i < rows.size(); ++i) {
-    ASSERT_GE(rows[i].size(), 8u);                              // 6 columns + learn time, jerk
-    EXPECT_EQ(rows[i][0], 10.0 * static_cast<double>(i + 1));  // learning episodes so far
+    ASSERT_GE(rows[i].size(), 8u);                               // 6 columns + learn time, jerk
+    EXPECT_EQ(rows[i][0], 10.0 * static_cast<double>(i + 1));    // learning episodes so far
     EXPECT_EQ(rows[i][1], 1000.0 * static_cast<double>(i + 1));  // 100 steps each
-    EXPECT_EQ(rows[i][3], 100.0);                               // test episode of 100 steps
+    EXPECT_EQ(rows[i][3], 100.0);                                // test episode of 100 steps
     if (rows[i][0] <= 300) best = std::max(best, rows[i][2]);
     returns.push_back(rows[i][2]);
   }

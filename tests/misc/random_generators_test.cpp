@@ -60,7 +60,8 @@ TEST(RandomGenerators, StreamsDependOnSeedAndPath) {
     for (int k = 0; k < 10; ++k) out.push_back(tree->get<RandomGenerator>(path)->get());
     return out;
   };
-  const std::string two = "a: {type: random_generator/uniform}\nb: {type: random_generator/uniform}\n";
+  const std::string two =
+      "a: {type: random_generator/uniform}\nb: {type: random_generator/uniform}\n";
   EXPECT_EQ(draws(two, 1, "a"), draws(two, 1, "a"));
   EXPECT_NE(draws(two, 1, "a"), draws(two, 1, "b"));
   EXPECT_NE(draws(two, 1, "a"), draws(two, 2, "a"));

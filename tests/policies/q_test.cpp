@@ -33,7 +33,8 @@ std::unique_ptr<ConfigTree> q_policy(const std::string& sampler, uint64_t seed =
       "  discretizer: d\n"
       "  projector: p\n"
       "  representation: r\n"
-      "  sampler: " + sampler + "\n",
+      "  sampler: " +
+          sampler + "\n",
       seed);
 }
 
@@ -118,9 +119,15 @@ TEST(QPolicy, ReadsTheRealTileCodedRepresentation) {
   // reads of [observation, action] for each action.
   auto tree = testing::build(
       "d: {type: discretizer/uniform, min: [-3], max: [3], steps: [3]}\n"
-      "p: {type: projector/tile_coding, tilings: 16, memory: 8388608, resolution: [0.31415, 3.1415, 3], wrapping: [6.283, 0, 0]}\n"
+      "p:\n"
+      "  type: projector/tile_coding\n"
+      "  tilings: 16\n"
+      "  memory: 8388608\n"
+      "  resolution: [0.31415, 3.1415, 3]\n"
+      "  wrapping: [6.283, 0, 0]\n"
       "r: {type: representation/parameterized/linear, memory: 8388608}\n"
-      "policy: {type: mapping/policy/value/q, discretizer: d, projector: p, representation: r, sampler: {type: sampler/greedy}}\n");
+      "policy: {type: mapping/policy/value/q, discretizer: d, projector: p, representation: r, "
+      "sampler: {type: sampler/greedy}}\n");
   auto* policy = tree->get<ValuePolicy>("policy");
   auto* p = tree->get<Projector>("p");
   auto* r = tree->get<Representation>("r");

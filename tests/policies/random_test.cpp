@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "grl/policies/policy.h"
 #include "support/test_util.h"
@@ -10,7 +11,8 @@ namespace grl {
 namespace {
 
 TEST(RandomPolicy, ContinuousActionsAreUniformInTheRange) {
-  auto tree = testing::build("p: {type: mapping/policy/random, output_min: [-1, 0], output_max: [1, 10]}\n");
+  auto tree = testing::build(
+      "p: {type: mapping/policy/random, output_min: [-1, 0], output_max: [1, 10]}\n");
   auto* p = tree->get<Policy>("p");
   ASSERT_NE(p, nullptr);
   Observation obs;
@@ -55,10 +57,12 @@ TEST(RandomPolicy, TakesTheTaskActionRangeByDefault) {
 }
 
 TEST(RandomPolicy, BadRangesAreConfigurationErrors) {
-  EXPECT_NE(testing::build_error("p: {type: mapping/policy/random, output_min: [1], output_max: [0]}\n")
-                .find("below"),
-            std::string::npos);
-  EXPECT_NE(testing::build_error("p: {type: mapping/policy/random, output_min: [0, 0], output_max: [1]}\n"),
+  EXPECT_NE(
+      testing::build_error("p: {type: mapping/policy/random, output_min: [1], output_max: [0]}\n")
+          .find("below"),
+      std::string::npos);
+  EXPECT_NE(testing::build_error(
+                "p: {type: mapping/policy/random, output_min: [0, 0], output_max: [1]}\n"),
             "");
 }
 

@@ -21,18 +21,25 @@ class TableProjector : public Projector {
   }
   size_t memory() const override { return 4; }
 };
-GRL_REGISTER_TYPE(TableProjector, "projector/comp_test_sarsa_table", "Test-only one-hot (s, a) table");
+GRL_REGISTER_TYPE(TableProjector, "projector/comp_test_sarsa_table",
+                  "Test-only one-hot (s, a) table");
 
 // alpha 0.5, gamma 0.9, lambda 0.8 (gamma lambda = 0.72); every Q starts at 1.
 std::unique_ptr<ConfigTree> chain(const std::string& trace = "replacing", double lambda = 0.8) {
   return testing::build(
       "projector: {type: projector/comp_test_sarsa_table}\n"
-      "representation: {type: representation/parameterized/linear, memory: 4, init_min: [1], init_max: [1]}\n"
+      "representation:\n"
+      "  type: representation/parameterized/linear\n"
+      "  memory: 4\n"
+      "  init_min: [1]\n"
+      "  init_max: [1]\n"
       "predictor:\n"
       "  type: predictor/sarsa\n"
       "  alpha: 0.5\n"
       "  gamma: 0.9\n"
-      "  lambda: " + std::to_string(lambda) + "\n"
+      "  lambda: " +
+      std::to_string(lambda) +
+      "\n"
       "  projector: projector\n"
       "  representation: representation\n" +
       (trace.empty() ? "" : "  trace: {type: trace/enumerated/" + trace + "}\n"));
@@ -156,7 +163,11 @@ TEST(Sarsa, LambdaWithoutATraceIsAConfigurationError) {
   const std::string e = testing::build_error(
       "projector: {type: projector/comp_test_sarsa_table}\n"
       "representation: {type: representation/parameterized/linear, memory: 4}\n"
-      "predictor: {type: predictor/sarsa, lambda: 0.5, projector: projector, representation: representation}\n");
+      "predictor:\n"
+      "  type: predictor/sarsa\n"
+      "  lambda: 0.5\n"
+      "  projector: projector\n"
+      "  representation: representation\n");
   EXPECT_NE(e.find("predictor"), std::string::npos) << e;
   EXPECT_NE(e.find("trace"), std::string::npos) << e;
 }

@@ -102,8 +102,10 @@ TEST(TileCoding, BadWrappingIsAConfigurationError) {
 
 int64_t positive_mod(int64_t a, int64_t m) { return ((a % m) + m) % m; }
 
-std::vector<int64_t> reference_indices(const std::vector<double>& x, const std::vector<double>& resolution,
-                                       const std::vector<double>& wrapping, int tilings, int64_t memory) {
+std::vector<int64_t> reference_indices(const std::vector<double>& x,
+                                       const std::vector<double>& resolution,
+                                       const std::vector<double>& wrapping, int tilings,
+                                       int64_t memory) {
   const size_t n = x.size();
   std::vector<int64_t> q(n), w(n);
   for (size_t i = 0; i < n; ++i) {
@@ -160,13 +162,17 @@ TEST(TileCoding, OptimisedKernelMatchesAnIndependentImplementation) {
       {7, 999983, {1, 2}, {0, 0}},
       {16, 4096, {1, 1, 1}, {0.5, 0, 3}},  // a wrap of 8 tiles, below the number of tilings
       {32, 12345, {0.1, 0.2, 0.3, 0.4, 0.5}, {0, 0.4, 0, 0, 0}},
-      {3, 67108864, {0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7}, {0, 0, 0, 0, 0, 0, 0, 0, 0}},  // generic kernel
+      {3,
+       67108864,
+       {0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7, 0.7},
+       {0, 0, 0, 0, 0, 0, 0, 0, 0}},  // generic kernel
   };
   Rng rng(17);
   for (const Config& c : configs) {
     std::vector<double> wrap = c.wrapping;
-    auto tree = tile_coder("  tilings: " + std::to_string(c.tilings) + "\n  memory: " + std::to_string(c.memory) +
-                           "\n  resolution: " + yaml_vector(c.resolution) + "\n  wrapping: " + yaml_vector(wrap) + "\n");
+    auto tree = tile_coder("  tilings: " + std::to_string(c.tilings) +
+                           "\n  memory: " + std::to_string(c.memory) + "\n  resolution: " +
+                           yaml_vector(c.resolution) + "\n  wrapping: " + yaml_vector(wrap) + "\n");
     const auto& p = *tree->get<Projector>("p");
     for (int k = 0; k < 300; ++k) {
       std::vector<double> x;
@@ -190,19 +196,23 @@ TEST(TileCoding, ActionVariantsEqualProjectingTheJoinedInput) {
     const auto& p = *tree->get<Projector>("p");
     Vector obs(2);
     obs << 2.5, -7.0;
-    std::vector<Vector> actions = {Vector::Constant(1, -3), Vector::Constant(1, 0), Vector::Constant(1, 3)};
+    std::vector<Vector> actions = {Vector::Constant(1, -3), Vector::Constant(1, 0),
+                                   Vector::Constant(1, 3)};
     std::vector<Projection> out;
     p.project(obs, actions, &out);
     ASSERT_GE(out.size(), 3u);
     for (size_t k = 0; k < 3; ++k) {
-      EXPECT_EQ(out[k].indices, indices(p, {2.5, -7.0, actions[k][0]})) << "safe " << safe << " action " << k;
+      EXPECT_EQ(out[k].indices, indices(p, {2.5, -7.0, actions[k][0]}))
+          << "safe " << safe << " action " << k;
     }
   }
 }
 
 TEST(TileCoding, RepeatedAndInterleavedInputsGiveTheSameIndicesAsAFreshProjector) {
   // More distinct inputs than the projection cache holds, in an interleaved order.
-  const std::string params = "  tilings: 16\n  memory: 8388608\n  resolution: [0.31415, 3.1415, 3]\n  wrapping: [6.283, 0, 0]\n";
+  const std::string params =
+      "  tilings: 16\n  memory: 8388608\n"
+      "  resolution: [0.31415, 3.1415, 3]\n  wrapping: [6.283, 0, 0]\n";
   auto tree = tile_coder(params);
   const auto& p = *tree->get<Projector>("p");
   std::vector<std::vector<int64_t>> expected;
@@ -212,7 +222,8 @@ TEST(TileCoding, RepeatedAndInterleavedInputsGiveTheSameIndicesAsAFreshProjector
   }
   for (int k = 0; k < 100; ++k) {
     const int v = (k * 7) % 12;
-    ASSERT_EQ(indices(p, {0.1 * v, 1.0, v % 3 - 1.0}), expected[static_cast<size_t>(v)]) << "call " << k;
+    ASSERT_EQ(indices(p, {0.1 * v, 1.0, v % 3 - 1.0}), expected[static_cast<size_t>(v)])
+        << "call " << k;
   }
   // Inputs one ulp apart on either side of a tile boundary are not confused.
   const double scale = 16 / 0.31415;
@@ -256,7 +267,8 @@ TEST(TileCoding, ResetClearsCollisionClaims) {
 }
 
 TEST(TileCoding, ExtremeInputsStayInsideTheMemory) {
-  auto tree = tile_coder("  tilings: 16\n  memory: 1000\n  resolution: [0.1, 1]\n  wrapping: [0, 0]\n");
+  auto tree =
+      tile_coder("  tilings: 16\n  memory: 1000\n  resolution: [0.1, 1]\n  wrapping: [0, 0]\n");
   const auto& p = *tree->get<Projector>("p");
   for (double x : {kNaN, kInf, -kInf, 1e300, -1e300}) {
     const auto idx = indices(p, {x, 0.5});

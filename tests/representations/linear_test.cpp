@@ -2,6 +2,7 @@
 // storage modes, reset, clamping, save/load and memory use.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numeric>
@@ -165,7 +166,8 @@ TEST(LinearRepresentation, InitialValuesAreReproducibleAndIndependentOfTouchOrde
   EXPECT_EQ(va, vb);
   // Another seed gives other values.
   int same = 0;
-  for (int64_t k = 0; k < 200; ++k) same += value_at(rep(*c), k * 41943) == va[static_cast<size_t>(k)];
+  for (int64_t k = 0; k < 200; ++k)
+    same += value_at(rep(*c), k * 41943) == va[static_cast<size_t>(k)];
   EXPECT_EQ(same, 0);
   // The values are spread over [0, 1).
   const double mean = std::accumulate(va.begin(), va.end(), 0.0) / va.size();
@@ -244,7 +246,8 @@ TEST(LinearRepresentation, SaveAndLoadRoundTrip) {
     r.reset(3);
     r.walk(Configuration{{"action", std::string("load")}, {"file", prefix}});
     for (int64_t k = 0; k < kDenseMemory; ++k)
-      ASSERT_EQ(value_at(r, k), saved[static_cast<size_t>(k)]) << "index " << k << " memory " << memory;
+      ASSERT_EQ(value_at(r, k), saved[static_cast<size_t>(k)])
+          << "index " << k << " memory " << memory;
     // A fresh object of the same configuration loads it too.
     auto other = linear_memory(memory, "  init_min: [-2]\n  init_max: [2]\n", 99);
     rep(*other).walk(Configuration{{"action", std::string("load")}, {"file", prefix}});
@@ -266,8 +269,9 @@ TEST(LinearRepresentation, SaveAndLoadRoundTrip) {
     out << good.substr(0, good.size() - 5);
   }
   auto fresh = linear_memory(kDenseMemory, "  init_min: [-2]\n  init_max: [2]\n");
-  EXPECT_THROW(rep(*fresh).walk(Configuration{{"action", std::string("load")}, {"file", dir + "/cut-"}}),
-               ConfigError);
+  EXPECT_THROW(
+      rep(*fresh).walk(Configuration{{"action", std::string("load")}, {"file", dir + "/cut-"}}),
+      ConfigError);
 }
 
 TEST(LinearRepresentation, IndexOutsideTheMemoryAndNonFiniteUpdatesAreErrors) {

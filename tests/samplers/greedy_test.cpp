@@ -101,7 +101,8 @@ TEST(EpsilonGreedySampler, FrequenciesAreEpsilonOverActionsPlusTheRestOnTheMaxim
 }
 
 TEST(EpsilonGreedySampler, DecaysEpsilonAtEpisodeStartsDownToTheMinimum) {
-  auto tree = sampler("  type: sampler/epsilon_greedy\n  epsilon: 0.4\n  decay_rate: 0.5\n  decay_min: 0.1\n");
+  auto tree = sampler(
+      "  type: sampler/epsilon_greedy\n  epsilon: 0.4\n  decay_rate: 0.5\n  decay_min: 0.1\n");
   auto* s = tree->get<Sampler>("s");
   const Vector values = vec({0, 1});
   Vector dist;

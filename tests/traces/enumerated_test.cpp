@@ -1,6 +1,7 @@
 // trace/enumerated/replacing and trace/enumerated/accumulating (algorithm facts B.3).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
