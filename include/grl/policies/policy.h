@@ -18,6 +18,25 @@ class Policy : public Mapping {
   double read(const Vector& input, Vector* result) override;
 };
 
+// A policy with an explicit parameter vector (PID or state-feedback gains, an actor's weights):
+// policy search and solvers read and set it.
+class ParameterizedPolicy : public Policy {
+ public:
+  virtual size_t size() const = 0;
+  virtual Vector params() const = 0;
+  // `params` must have size() elements (ConfigError otherwise).
+  virtual void set_params(const Vector& params) = 0;
+};
+
+// mapping/policy/parameterized/state_feedback: u = clip(u0 + L (x0 - x)). Solvers (LQR) set the
+// operating point and the gains; params() are the gains in the manual's layout
+// [in1_out1, ..., in1_outN, ..., inN_out1, ..., inN_outN].
+class StateFeedbackPolicy : public ParameterizedPolicy {
+ public:
+  // `gains` is outputs x inputs (L above).
+  virtual void set_operating_point(const Vector& state, const Vector& action, const Matrix& gains) = 0;
+};
+
 class Discretizer;
 
 // A policy that chooses among discrete actions by their values (mapping/policy/value/*).
