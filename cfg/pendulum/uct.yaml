@@ -34,7 +34,7 @@ experiment:
         max: experiment/environment/task/action_max
         steps: [3]
       gamma: 1
-      epsilon: 0.05
+      epsilon: 100  # UCB1 exploration constant, in reward units: returns here are in the thousands
       horizon: 100
       budget: 0.05
       iterations: 300

@@ -31,8 +31,6 @@
 // optimised trajectory.
 #include <Eigen/Cholesky>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "grl/core/component.h"
 #include "grl/observation_models/observation_model.h"
@@ -216,7 +214,6 @@ class IlqgSolver : public Solver {
         const double z = expected > 0 ? improvement / expected : (improvement > 0 ? 1 : -1);
         if (std::isfinite(new_cost) && z > 0) accepted = true;
       }
-      if (std::getenv("GRL_ILQG_DEBUG")) std::fprintf(stderr, "it %d cost %g new %g lambda %g dv %g %g acc %d gnorm %g\n", it, cost_, new_cost, lambda, dv1, dv2, accepted, gnorm);
       if (accepted) {
         dlambda = std::min(dlambda / factor, 1 / factor);
         lambda = lambda > lambda_min ? lambda * dlambda : 0;

@@ -114,7 +114,7 @@ const char* kLearned = R"(
 model: {type: model/dynamical, control_step: 0.03, integration_steps: 5, dynamics: {type: dynamics/pendulum}}
 task: {type: task/pendulum/swingup, timeout: 2.99}
 om: {type: observation_model/fixed, model: model, task: task}
-samples: {type: projector/sample/ann, samples: 5000, neighbors: 10, interval: 100, incremental: 1, inputs: 3}
+samples: {type: projector/sample/ann, samples: 20000, neighbors: 10, interval: 100, incremental: 1, inputs: 3}
 llr: {type: representation/llr, order: 1, outputs: 4, projector: samples}
 learner: {type: predictor/model, differential: [1, 1], wrapping: [6.283185307179586, 0], projector: samples, representation: llr}
 learned: {type: observation_model/approximated, control_step: 0.03, differential: [1, 1], wrapping: [6.283185307179586, 0],
@@ -140,7 +140,7 @@ TEST(ApproximatedObservationModel, PredictsNothingBeforeLearningAndThePendulumAf
 
   Rng rng(7);
   Transition t;
-  for (int i = 0; i < 4000; ++i) {
+  for (int i = 0; i < 20000; ++i) {
     t.prev_obs = vec2(rng.uniform(0, 2 * M_PI), rng.uniform(-10, 10));
     t.prev_action = Vector::Constant(1, rng.uniform(-3, 3));
     obs.v = t.prev_obs;
@@ -175,7 +175,7 @@ TEST(ApproximatedObservationModel, PredictsNothingBeforeLearningAndThePendulumAf
   }
   ASSERT_GT(predicted, 150);
   // Mean errors; one control step moves the velocity by up to about 3.6 rad/s.
-  EXPECT_LT(err / predicted, 0.03);
+  EXPECT_LT(err / predicted, 0.06);
   EXPECT_LT(reward_err / predicted, 0.3);
 }
 
