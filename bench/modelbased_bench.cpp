@@ -2,8 +2,8 @@
 // 0.03 s control step):
 // * MCTS/UCT: one decision of 100 and of 300 search iterations (horizon 100, 3 actions);
 // * LQR: one solve (Jacobian, Hessian, Riccati equation, feed-forward);
-// * iLQG: one full optimisation of 100 steps (iterations counted: time per iteration is reported
-//   as a counter);
+// * iLQG: a solve of the 100-step horizon at once (no continuation) with 1 and with 10
+//   iterations, from 0.5 rad on the regulator (all 10 iterations are accepted steps);
 // * CMA-ES: one generation (sample + update) for 10 and 100 parameters;
 // * FQI: one rebuild round over 10,000 stored transitions (tile-coded Q, 3 actions).
 //
@@ -92,7 +92,7 @@ BENCHMARK(ModelbasedLqrSolve)->Unit(benchmark::kMicrosecond);
 void ModelbasedIlqgSolve(benchmark::State& state) {
   auto tree = build(std::string(kPendulum) + R"(
 feedback: {type: mapping/policy/sample_feedback, output_min: [-3], output_max: [3]}
-ilqg: {type: solver/ilqg, horizon: 100, iterations: )" + std::to_string(state.range(0)) +
+ilqg: {type: solver/ilqg, horizon: 100, continuation: 0, iterations: )" + std::to_string(state.range(0)) +
                     R"(, action_min: [-3], action_max: [3], model: rom, policy: feedback}
 )");
   auto* solver = tree->get<Solver>("ilqg");

@@ -98,8 +98,11 @@ class SolverAgent : public Agent {
     running_ = true;
     thread_ = std::thread([this] {
       while (running_) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        solver_->solve(latest_);
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          solver_->solve(latest_);
+        }
+        std::this_thread::yield();  // let the acting thread take the lock
       }
     });
   }
