@@ -11,7 +11,13 @@ namespace grl {
 // The peer did not answer in time, went away, or sent something that is not a vector of doubles.
 class CommunicationError : public Error {
  public:
-  CommunicationError(const std::string& path, const std::string& what) : Error(path + ": " + what) {}
+  CommunicationError(const std::string& path, const std::string& what)
+      : Error(path + ": " + what), detail_(what) {}
+  // The message without the object path.
+  const std::string& detail() const { return detail_; }
+
+ private:
+  std::string detail_;
 };
 
 class Communicator : public Configurable {
