@@ -131,7 +131,11 @@ class ZeromqPubSub : public Communicator {
       // Monitoring starts before connecting so that the handshake event cannot be missed.
       open_monitored_sub(role);
     }
-    synchronize(role, config.get<std::string>("sync"), timeout_, path());
+    try {
+      synchronize(role, config.get<std::string>("sync"), timeout_, path());
+    } catch (const CommunicationError& e) {
+      throw ConfigError(e.detail(), path());
+    }
     // Subscriptions travel asynchronously: after both sides know their subscriber is connected
     // (and the sync round trip), give the subscription messages a moment to arrive.
     if (pub_ && sub_) std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -153,7 +157,7 @@ class ZeromqPubSub : public Communicator {
     zmq::message_t event, address;
     if (!monitor.recv(event, zmq::recv_flags::none)) {
       zmq_socket_monitor(sub_.handle(), nullptr, 0);
-      throw CommunicationError(path(), "no publisher at " + sub_address_ + " within " + seconds_text(timeout_));
+      throw ConfigError("no publisher at " + sub_address_ + " within " + seconds_text(timeout_), path());
     }
     (void)monitor.recv(address, zmq::recv_flags::none);
     zmq_socket_monitor(sub_.handle(), nullptr, 0);
@@ -200,7 +204,11 @@ class ZeromqRequestReply : public Communicator {
     socket_.set(zmq::sockopt::linger, 0);
     socket_.set(zmq::sockopt::rcvtimeo, timeout_ms(timeout_));
     open(socket_, address_, !requester_, path(), "addr");
-    synchronize(role, config.get<std::string>("sync"), timeout_, path());
+    try {
+      synchronize(role, config.get<std::string>("sync"), timeout_, path());
+    } catch (const CommunicationError& e) {
+      throw ConfigError(e.detail(), path());
+    }
   }
 
   void send(const Vector& message) override {
