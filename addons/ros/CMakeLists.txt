@@ -1,0 +1,43 @@
+# ROS 1 add-on: communicator/ros (vectors over std_msgs/Float64MultiArray topics), so that
+# agent/communicator and environment/communicator talk to ROS nodes, and grl_ros_agent, a node
+# that runs a GRL agent for a remote environment. Debian: libroscpp-dev libstd-msgs-dev
+# (+ python3-rosmaster for the test's master).
+option(GRL_WITH_ROS "Build the ROS add-on when roscpp and std_msgs are found" ON)
+if(NOT GRL_WITH_ROS)
+  message(STATUS "GRL add-on ros: disabled (GRL_WITH_ROS=OFF)")
+  return()
+endif()
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(GRL_ROS QUIET roscpp std_msgs)
+endif()
+if(NOT GRL_ROS_FOUND)
+  message(STATUS "GRL add-on ros: disabled (roscpp/std_msgs not found; install libroscpp-dev libstd-msgs-dev)")
+  return()
+endif()
+message(STATUS "GRL add-on ros: enabled (roscpp ${GRL_ROS_roscpp_VERSION})")
+
+set(bridge ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_bridge.cpp)
+grl_addon_sources(${CMAKE_CURRENT_SOURCE_DIR}/src/ros_communicator.cpp ${bridge})
+# ROS flags only for the bridge, which includes ROS's message headers; those need C++17 (their
+# allocator rebind is gone in C++20), so the bridge is compiled as C++17 without the library's
+# precompiled header, and the rest of the library keeps its command lines.
+set_source_files_properties(${bridge} DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES INCLUDE_DIRECTORIES "${GRL_ROS_INCLUDE_DIRS}"
+                            COMPILE_OPTIONS "-std=c++17;${GRL_ROS_CFLAGS_OTHER}" SKIP_PRECOMPILE_HEADERS ON)
+target_link_libraries(grl PRIVATE ${GRL_ROS_LINK_LIBRARIES})
+
+add_executable(grl_ros_agent ${CMAKE_CURRENT_SOURCE_DIR}/src/grl_ros_agent.cpp)
+target_link_libraries(grl_ros_agent PRIVATE grl)
+
+find_program(GRL_ROSMASTER rosmaster)
+if(GRL_BUILD_TESTS)
+  if(GRL_ROSMASTER)
+    enable_testing()
+    add_test(NAME ros.agent_node
+      COMMAND bash ${CMAKE_SOURCE_DIR}/tests/addons/ros/ros_loop_test.sh ${GRL_ROSMASTER}
+              $<TARGET_FILE:grld> $<TARGET_FILE:grl_ros_agent> ${CMAKE_SOURCE_DIR})
+    set_tests_properties(ros.agent_node PROPERTIES TIMEOUT 180)
+  else()
+    message(STATUS "GRL add-on ros: test skipped (no rosmaster; install python3-rosmaster)")
+  endif()
+endif()
