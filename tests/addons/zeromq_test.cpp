@@ -179,6 +179,85 @@ TEST(CommunicatorEnvironment, PeerKilledMidEpisodeGivesAClearErrorAfterTheTimeou
   }
 }
 
+// With converter/state_action_converter (skipped until that type is in the build): observations
+// are remapped from the target's layout and actions into it.
+TEST(CommunicatorEnvironment, ConverterRemapsStatesAndActions) {
+  SKIP_WITHOUT_ZEROMQ();
+  if (Registry::instance().find("converter/state_action_converter") == nullptr) {
+    GTEST_SKIP() << "converter/state_action_converter is not in this build";
+  }
+  const int port = free_port();
+  auto tree = build(
+      "environment:\n  type: environment/communicator\n  target_obs_dims: 3\n  target_action_dims: 2\n  tau: 1\n"
+      "  converter:\n    type: converter/state_action_converter\n    state_in: a, b, c\n    state_out: c, a\n"
+      "    action_in: u\n    action_out: v, u\n  communicator:\n" +
+      req_rep("ZMQ_REP", port, 5, "    "));
+  auto peer_tree = build("peer:\n" + req_rep("ZMQ_REQ", port, 5, "  "));
+  Communicator* peer = peer_tree->get<Communicator>("peer");
+  Environment* env = tree->get<Environment>("environment");
+  Vector got;
+  std::thread remote([&] {
+    peer->send(vec({0, 1, 2, 3}));
+    peer->recv(&got);
+    EXPECT_EQ(got, vec({0, 5}));
+    peer->send(vec({0, 4, 5, 6, -1.5, 2}));
+    peer->recv(&got);  // the reply to the absorbing end, sent by the next start
+    peer->send(vec({0, 7, 8, 9}));
+  });
+  Observation o;
+  env->start(0, &o);
+  EXPECT_EQ(o.v, vec({3, 1}));
+  double r;
+  int t;
+  env->step(vec({5}), &o, &r, &t);
+  EXPECT_EQ(o.v, vec({6, 4}));
+  EXPECT_EQ(r, -1.5);
+  EXPECT_EQ(t, 2);
+  EXPECT_TRUE(o.absorbing);
+  env->start(0, &o);
+  EXPECT_EQ(o.v, vec({9, 7}));
+  remote.join();
+}
+
+// A start message in the middle of an episode (the remote episode ended by a timeout) ends the
+// local episode as a timeout in the last state, and becomes the next episode's start.
+TEST(CommunicatorEnvironment, RemoteTimeoutEndsTheEpisodeAndStartsTheNext) {
+  SKIP_WITHOUT_ZEROMQ();
+  const int port = free_port();
+  auto tree = build(communicator_environment(port, 5));
+  auto peer_tree = build("peer:\n" + req_rep("ZMQ_REQ", port, 5, "  "));
+  Communicator* peer = peer_tree->get<Communicator>("peer");
+  Environment* env = tree->get<Environment>("environment");
+  Vector got;
+  std::thread remote([&] {
+    peer->send(vec({0, 1, 2}));
+    peer->recv(&got);
+    peer->send(vec({0, 3, 4, -1, 0}));
+    peer->recv(&got);
+    peer->send(vec({0, 5, 6}));  // new episode
+    peer->recv(&got);
+    EXPECT_EQ(got, vec({0.5}));  // the first action of the new episode
+    peer->send(vec({0, 7, 8, 10, 2}));
+  });
+  Observation o;
+  double r;
+  int t;
+  env->start(0, &o);
+  env->step(vec({1}), &o, &r, &t);
+  EXPECT_EQ(t, 0);
+  EXPECT_EQ(o.v, vec({3, 4}));
+  env->step(vec({1}), &o, &r, &t);
+  EXPECT_EQ(t, 1);
+  EXPECT_EQ(r, 0);
+  EXPECT_EQ(o.v, vec({3, 4}));
+  env->start(0, &o);
+  EXPECT_EQ(o.v, vec({5, 6}));
+  env->step(vec({0.5}), &o, &r, &t);
+  EXPECT_EQ(t, 2);
+  EXPECT_EQ(r, 10);
+  remote.join();
+}
+
 TEST(CommunicatorAgent, GrldStopsWithAClearErrorWhenTheRemoteAgentDisappears) {
   SKIP_WITHOUT_ZEROMQ();
   const int port = free_port();
