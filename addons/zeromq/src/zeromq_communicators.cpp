@@ -101,7 +101,9 @@ void synchronize(const std::string& role, const std::string& address, double tim
 }
 
 // Publishes on `pub` (bound) and subscribes to `sub` (connected). role ZMQ_PUB only publishes,
-// ZMQ_SUB only subscribes; ZMQ_REQ/ZMQ_REP additionally run the sync handshake.
+// ZMQ_SUB only subscribes; ZMQ_REQ/ZMQ_REP additionally run the sync handshake on `sync`, after
+// waiting until the subscriber is connected, so no message is lost. Without `sync`, messages
+// published before the peer's subscription arrives are dropped (ZeroMQ's pub/sub semantics).
 class ZeromqPubSub : public Communicator {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
@@ -128,8 +130,13 @@ class ZeromqPubSub : public Communicator {
       sub_.set(zmq::sockopt::linger, 0);
       sub_.set(zmq::sockopt::subscribe, "");
       sub_.set(zmq::sockopt::rcvtimeo, timeout_ms(timeout_));
-      // Monitoring starts before connecting so that the handshake event cannot be missed.
-      open_monitored_sub(role);
+      // With a sync address, wait until the subscriber reached its publisher (monitoring
+      // starts before connecting so that the handshake event cannot be missed).
+      if (config.get<std::string>("sync").empty()) {
+        open(sub_, sub_address_, false, path(), "sub");
+      } else {
+        open_monitored_sub(role);
+      }
     }
     try {
       synchronize(role, config.get<std::string>("sync"), timeout_, path());
@@ -138,7 +145,9 @@ class ZeromqPubSub : public Communicator {
     }
     // Subscriptions travel asynchronously: after both sides know their subscriber is connected
     // (and the sync round trip), give the subscription messages a moment to arrive.
-    if (pub_ && sub_) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (pub_ && sub_ && !config.get<std::string>("sync").empty()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
   }
 
   void open_monitored_sub(const std::string& role) {
