@@ -102,13 +102,13 @@ struct Box {
   }
 };
 
-Box make_box(const ConfigTree& tree, const std::string& env, const std::string& prefix) {
+// The box of the environment's provided `<prefix>_min/_max`; none if it (and its task) provide
+// no ranges (e.g. environment/rpc).
+std::optional<Box> make_box(const ConfigTree& tree, const std::string& env, const std::string& prefix) {
   const Value* lo = spec_value(tree, env, prefix + "_min");
   const Value* hi = spec_value(tree, env, prefix + "_max");
   if (!lo || !hi || !std::holds_alternative<Vector>(*lo) || !std::holds_alternative<Vector>(*hi)) {
-    throw ConfigError("could not determine the " + prefix + " space: neither the environment nor its task "
-                          "provides " + prefix + "_min and " + prefix + "_max",
-                      env);
+    return std::nullopt;
   }
   Box b;
   b.low = to_numpy(std::get<Vector>(*lo));
@@ -141,7 +141,7 @@ class PyEnvironment {
   py::tuple step(const py::handle& action) {
     if (!started_) throw py::value_error("call reset() before step() (the episode is over or not started)");
     action_ = from_numpy(action, "action");
-    if (action_.size() != action_dims_) {
+    if (action_dims_ >= 0 && action_.size() != action_dims_) {
       throw py::value_error("action has " + std::to_string(action_.size()) + " elements, the environment takes " +
                             std::to_string(action_dims_));
     }
@@ -163,8 +163,8 @@ class PyEnvironment {
     started_ = false;
   }
 
-  const Box& observation_space() const { return observation_space_; }
-  const Box& action_space() const { return action_space_; }
+  const std::optional<Box>& observation_space() const { return observation_space_; }
+  const std::optional<Box>& action_space() const { return action_space_; }
   py::tuple reward_range() const { return reward_range_; }
   std::string path() const { return path_; }
 
@@ -183,7 +183,7 @@ class PyEnvironment {
       return fallback;
     };
     reward_range_ = py::make_tuple(num(rmin, -kInf), num(rmax, kInf));
-    action_dims_ = static_cast<Eigen::Index>(action_space_.low.size());
+    action_dims_ = action_space_ ? static_cast<Eigen::Index>(action_space_->low.size()) : -1;
     tree_ = std::move(tree);
     env_ = env;
     seed_ = seed;
@@ -196,9 +196,9 @@ class PyEnvironment {
   std::unique_ptr<ConfigTree> tree_;
   Environment* env_ = nullptr;
   std::string path_;
-  Box observation_space_, action_space_;
+  std::optional<Box> observation_space_, action_space_;  // none without provided ranges
   py::tuple reward_range_;
-  Eigen::Index action_dims_ = 0;
+  Eigen::Index action_dims_ = -1;  // -1: unknown, not checked
   Observation obs_;
   Vector action_;
   bool started_ = false;

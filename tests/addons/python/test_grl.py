@@ -89,6 +89,14 @@ class EnvironmentTest(unittest.TestCase):
         self.assertEqual(env.path, "experiment/environment")
         self.assertEqual(env.observation_space.shape, (2,))
 
+    def test_environment_without_ranges_has_no_spaces(self):
+        env = grl.Environment("environment: {type: environment/rpc, port: 1, timeout: 0.1}")
+        self.assertIsNone(env.observation_space)
+        self.assertIsNone(env.action_space)
+        with self.assertRaises(grl.Error) as cm:
+            env.reset()  # nobody serves port 1
+        self.assertIn("cannot connect", str(cm.exception))
+
     def test_reset_with_a_seed_rebuilds_reproducibly(self):
         overrides = {"environment/task/randomization": "1"}
         env = grl.Environment(ENV_CFG, overrides=overrides)
