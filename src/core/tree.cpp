@@ -1001,12 +1001,15 @@ void emit_scalar_value(YAML::Emitter& out, const Value& v) {
 void emit_object(YAML::Emitter& out, const TreeNode* n) {
   out << YAML::BeginMap;
   out << YAML::Key << "type" << YAML::Value << n->type->name;
-  for (const ParamSpec& ps : n->request) {
-    if (ps.provided()) continue;
-    const TreeNode* c = n->find_child(ps.name);
-    if (c == nullptr) continue;
+  // Children in their order in the tree (as written, then the defaults filled in), so that the
+  // dump loads again: a reference may only point to an object defined before it.
+  for (const auto& child : n->children) {
+    const TreeNode* c = child.get();
+    auto ps = std::find_if(n->request.begin(), n->request.end(),
+                           [&](const ParamSpec& p) { return p.name == c->name; });
+    if (ps == n->request.end() || ps->provided()) continue;
     if (std::holds_alternative<std::monostate>(c->value)) continue;
-    out << YAML::Key << ps.name << YAML::Value;
+    out << YAML::Key << ps->name << YAML::Value;
     emit_value(out, c);
   }
   out << YAML::EndMap;

@@ -458,7 +458,8 @@ class CompassWalkerVrefuTask : public CompassWalkerVrefTask {
 };
 
 GRL_REGISTER_TYPE(CompassWalkerVrefuTask, "task/compass_walker/vrefu",
-                  "Compass walker tracking velocity task with controls minimization");
+                  "Compass walker tracking velocity task with controls minimization",
+                  "task/compass_walker/lc", "task/compass_walker/lcu");
 
 }  // namespace
 }  // namespace grl

@@ -183,7 +183,8 @@ class ParameterizedActionPolicy : public ActionPolicyT<ParameterizedPolicy> {
 
 GRL_REGISTER_TYPE(ParameterizedActionPolicy, "mapping/policy/parameterized/action",
                   "Parameterized policy based on a direct action representation",
-                  "policy/parameterized/action");
+                  "policy/parameterized/action", "policy/action/deterministic",
+                  "policy/parameterized/continuous");
 
 class PostNoisePolicy : public Policy {
  public:

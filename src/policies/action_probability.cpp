@@ -1,6 +1,8 @@
-// mapping/policy/action_probability: the representation gives (unnormalised) probabilities of
-// the discrete actions; the policy draws an action with probability p_a = max(v_a, 0) / sum,
-// uniformly when no action has a positive value.
+// mapping/policy/action_probability (algorithm facts B.5): the representation gives the actor's
+// preferences p(s, a_k) of the discrete actions; the policy draws a_k with the softmax probability
+// exp(p_k) / sum_j exp(p_j) (computed as exp(p_k - max p) for range safety).
+#include <cmath>
+
 #include "grl/discretizers/discretizer.h"
 #include "grl/policies/policy.h"
 #include "grl/projectors/projector.h"
@@ -46,16 +48,14 @@ class ActionProbabilityPolicy : public Policy {
     projector_->project(in.v, actions, &projections_);
     const Eigen::Index n = static_cast<Eigen::Index>(actions.size());
     if (p_.size() != n) p_.resize(n);
-    double sum = 0;
-    for (Eigen::Index k = 0; k < n; ++k) {
-      p_[k] = std::max(0.0, representation_->value(projections_[static_cast<size_t>(k)]));
-      sum += p_[k];
+    for (Eigen::Index k = 0; k < n; ++k)
+      p_[k] = representation_->value(projections_[static_cast<size_t>(k)]);
+    const double top = p_.maxCoeff();
+    if (!std::isfinite(top)) {
+      throw NumericError(path(), "action preferences are not finite (" + std::to_string(top) + ")");
     }
-    if (sum > 0) {
-      p_ /= sum;
-    } else {
-      p_.setConstant(1.0 / static_cast<double>(n));
-    }
+    p_ = (p_.array() - top).exp();
+    p_ /= p_.sum();
     return p_;
   }
 

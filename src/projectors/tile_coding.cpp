@@ -65,6 +65,11 @@ class TileCodingProjector : public Projector {
     fastmod_m_ = UINT64_MAX / static_cast<uint64_t>(memory_) + 1;
     claims_.clear();
     clear_cache();
+    // The cache's buffers are sized here, so that filling an entry never allocates.
+    for (CacheEntry& e : cache_) {
+      e.input.resize(n);
+      e.indices.reserve(static_cast<size_t>(tilings_));
+    }
   }
 
   void reconfigure(const Configuration& config) override {

@@ -144,7 +144,9 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kSplit = {
     {"projector/grid", {"projector/grid/index", "projector/grid/position"}},
     {"projector/rbf", {"projector/rbf/triangle", "projector/rbf/gauss"}},
     {"projector/power", {"projector/monomial"}},
-    {"sampler/epsilon_greedy_ou", {"sampler/ornstein_ohlenbeck", "sampler/pada"}},
+    {"sampler/epsilon_greedy_ou",
+     {"sampler/ornstein_ohlenbeck", "sampler/pada", "sampler/epsilon_ornstein_ohlenbeck",
+      "sampler/epsilon_pada", "sampler/ac_ornstein_ohlenbeck"}},
     {"agent/master", {"agent/master/exclusive", "agent/master/sequential"}},
 };
 

@@ -166,11 +166,13 @@ noise:
   EXPECT_NE(discretizer, tree->find("experiment/experiment/agent/policy/discretizer"));
   EXPECT_EQ(discretizer->path(), "experiment/agent/policy/discretizer");
   EXPECT_EQ(copy->seed(), 9u);
-  // The copy is the configuration as written: nothing the first instantiation added is copied,
-  // and its dump is that of the prototype as the experiment.
+  // The copy is the configuration as written, with the prototype as the experiment (references
+  // into the moved subtree are rebased when they are resolved, so its text is unchanged), and its
+  // dump names the copy's own seed.
+  const std::string source = copy->source();
+  EXPECT_EQ(source.find("experiment/multi"), std::string::npos) << source;
   const std::string dump = copy->dump();
   EXPECT_EQ(dump.find("experiment/multi"), std::string::npos) << dump;
-  EXPECT_NE(dump.find("max: experiment/environment/task/action_max"), std::string::npos) << dump;
   EXPECT_NE(dump.find("seed: 9"), std::string::npos) << dump;
   EXPECT_THROW(tree->relocated("experiment/nothing", "experiment", options), ConfigError);
 }

@@ -1,8 +1,6 @@
 // Hot paths allocate nothing: after a warm-up call, acting, sampling and stepping through the
-// components of this area make no heap allocation. Allocations (operator new and Eigen's
-// buffers both end in malloc) are counted by a malloc that forwards to glibc's; it is weak, so
-// another test file may provide its own, and it is left out under sanitizers, which provide
-// theirs. Without it the tests skip.
+// components of this area make no heap allocation (counted by tests/support/alloc_counter.h;
+// unavailable under sanitizers, where the tests skip).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -13,57 +11,29 @@
 #include "grl/policies/policy.h"
 #include "grl/samplers/sampler.h"
 #include "policies/fakes.h"
+#include "support/alloc_counter.h"
 #include "support/test_util.h"
-
-namespace {
-thread_local bool g_counting = false;
-thread_local long g_allocations = 0;
-}  // namespace
-
-#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) && defined(__GLIBC__)
-extern "C" {
-void* __libc_malloc(size_t n);
-void* __libc_calloc(size_t n, size_t size);
-void* __libc_realloc(void* p, size_t n);
-__attribute__((weak)) void* malloc(size_t n) {
-  if (g_counting) ++g_allocations;
-  return __libc_malloc(n);
-}
-__attribute__((weak)) void* calloc(size_t n, size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_calloc(n, size);
-}
-__attribute__((weak)) void* realloc(void* p, size_t n) {
-  if (g_counting) ++g_allocations;
-  return __libc_realloc(p, n);
-}
-}
-#endif
 
 namespace grl {
 namespace {
 
 using testing::vec;
 
-// Allocations made by `f` called `n` times after one warm-up call; -1 if counting is unavailable.
+// Allocations made by `f` called `n` times after one warm-up call; -1 if counting is unavailable
+// (sanitizer builds).
 long allocations(const std::function<void()>& f, int n = 100) {
+  if (!testing::allocation_counting_available()) return -1;
   f();
-  g_allocations = 0;
-  g_counting = true;
-  Vector probe(7);  // the counter must see this one
-  probe.setZero();
-  const long seen = g_allocations;
-  g_allocations = 0;
+  testing::start_counting_allocations();
   for (int k = 0; k < n; ++k) f();
-  g_counting = false;
-  return seen == 1 ? g_allocations : -1;
+  return static_cast<long>(testing::stop_counting_allocations());
 }
 
-#define EXPECT_NO_ALLOCATION(expr)                                          \
-  do {                                                                      \
-    const long count_ = allocations([&] { expr; });                            \
-    if (count_ < 0) GTEST_SKIP() << "operator new is replaced elsewhere";        \
-    EXPECT_EQ(count_, 0) << #expr;                                            \
+#define EXPECT_NO_ALLOCATION(expr)                                    \
+  do {                                                                \
+    const long count_ = allocations([&] { expr; });                   \
+    if (count_ < 0) GTEST_SKIP() << "allocation counting unavailable"; \
+    EXPECT_EQ(count_, 0) << #expr;                                    \
   } while (0)
 
 TEST(HotPaths, SamplersDoNotAllocate) {

@@ -1,5 +1,6 @@
 // mapping/policy/value/v, mapping/policy/action_probability and the non-policy mappings
 // (represented, value, timeline, displacement) with hand-built models and representations.
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "grl/policies/policy.h"
@@ -55,7 +56,7 @@ TEST(VPolicy, OneStepLookaheadThroughTheModel) {
   EXPECT_EQ(values, vec({0, 0, 0}));
 }
 
-TEST(ActionProbabilityPolicy, DrawsActionsInProportionToPositiveValues) {
+TEST(ActionProbabilityPolicy, DrawsActionsWithSoftmaxProbabilitiesOfThePreferences) {
   auto tree = testing::build(R"(
 discretizer:
   type: discretizer/uniform
@@ -82,10 +83,13 @@ discretizer:
     policy->act(k, obs, &a);
     counts[static_cast<size_t>(a.v[0])]++;
   }
-  EXPECT_NEAR(counts[0] / double(n), 0.25, 0.015);  // 3 se
-  EXPECT_NEAR(counts[1] / double(n), 0.75, 0.015);
-  EXPECT_EQ(counts[2], 0);
-  EXPECT_EQ(counts[3], 0);
+  // Preferences 1, 3, 0, -1: P(k) = exp(p_k) / (e + e^3 + 1 + 1/e).
+  const double z = std::exp(1.0) + std::exp(3.0) + 1.0 + std::exp(-1.0);
+  const double expected[4] = {std::exp(1.0) / z, std::exp(3.0) / z, 1.0 / z, std::exp(-1.0) / z};
+  for (size_t k = 0; k < 4; ++k) {
+    const double se = std::sqrt(expected[k] * (1 - expected[k]) / n);
+    EXPECT_NEAR(counts[k] / double(n), expected[k], 4 * se) << "action " << k;
+  }
 }
 
 TEST(Mappings, RepresentedReadsTheRepresentationThroughTheProjector) {
