@@ -1,6 +1,7 @@
 // solver/ilqg: on the pendulum regulator the optimised trajectory costs less than the LQR closed
 // loop from the same start (with the same voltage limit), the feedback policy reproduces the
-// predicted trajectory, and the acrobot regulator result (skipped until the acrobot exists).
+// predicted trajectory, and on the acrobot regulator iLQG's trajectory costs less than LQR's from
+// the same start.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -97,13 +98,12 @@ TEST(Ilqg, PendulumTrajectoryCostsLessThanLqrFromTheSameStart) {
 }
 
 TEST(Ilqg, AcrobotRegulatorBeatsLqr) {
-  GRL_SKIP_UNLESS_REGISTERED("task/acrobot/regulator");
-  GRL_SKIP_UNLESS_REGISTERED("mapping/policy/parameterized/state_feedback");
   auto ilqg = load("cfg/acrobot/ilqg.yaml");
   auto lqr = load("cfg/acrobot/lqr.yaml");
   const double r_ilqg = episode(*ilqg), r_lqr = episode(*lqr);
-  EXPECT_GT(r_ilqg, r_lqr);
-  EXPECT_GT(r_ilqg, -50);
+  // Seed 1: iLQG about -5.8, LQR about -7.8 (both bring the acrobot to rest at the bottom).
+  EXPECT_GT(r_ilqg, r_lqr + 1) << "iLQG " << r_ilqg << ", LQR " << r_lqr;
+  EXPECT_GT(r_ilqg, -6.5);  // stated bound
 }
 
 }  // namespace
