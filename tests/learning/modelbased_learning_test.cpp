@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -112,11 +113,25 @@ TEST(Dyna, SynchronousPlanningIsDeterministic) {
   EXPECT_EQ(curve("cfg/pendulum/dyna_llr.yaml", 4, few), curve("cfg/pendulum/dyna_llr.yaml", 4, few));
 }
 
+// threads > 0: planning runs in background threads while the agent acts (results depend on thread
+// timing, so only what must hold in every schedule is checked).
+TEST(Dyna, BackgroundThreadsPlanWhileTheAgentActs) {
+  auto tree = load("cfg/pendulum/dyna_llr.yaml", 1, {{"experiment/trials", "11"}, {"experiment/agent/threads", "2"}});
+  const Vector c = tree->get<Experiment>("experiment")->run();
+  ASSERT_EQ(c.size(), 1);
+  EXPECT_TRUE(std::isfinite(c[0]));
+  std::ostringstream report;
+  tree->get<Agent>("experiment/agent")->report(report);
+  std::istringstream in(report.str());
+  double real_reward = 0, planning_reward = 0, planned = 0;
+  ASSERT_TRUE(static_cast<bool>(in >> real_reward >> planning_reward >> planned)) << report.str();
+  EXPECT_LT(real_reward, 0);
+  EXPECT_GT(planned, 0) << "the background threads planned no step";
+}
+
 // CMA-ES over an ANN policy on cart-pole balancing: a test return of at least 40 within 10,000
 // trials (the reference reaches about 41.5).
 TEST(BlackBox, CmaAnnBalancesTheCartPole) {
-  GRL_SKIP_UNLESS_REGISTERED("task/cart_pole/balancing");
-  GRL_SKIP_UNLESS_REGISTERED("mapping/policy/parameterized/action");
   const std::vector<double> c = curve("cfg/cart_pole/cma_ann.yaml", 1);
   ASSERT_FALSE(c.empty());
   EXPECT_GE(*std::max_element(c.begin(), c.end()), 40);

@@ -16,11 +16,6 @@
 
 namespace grl::testing {
 
-inline bool registered(const std::string& type) { return Registry::instance().find(type) != nullptr; }
-
-#define GRL_SKIP_UNLESS_REGISTERED(type) \
-  if (!::grl::testing::registered(type)) GTEST_SKIP() << type << " is not registered yet"
-
 // Pendulum state [theta, omega] (theta = 0 upright) after one control step with voltage u.
 inline void pendulum_step(const double x[2], double u, double out[2]) {
   const double J = 0.000191, m = 0.055, g = 9.81, l = 0.042, b = 0.000003, K = 0.0536, R = 9.5;
