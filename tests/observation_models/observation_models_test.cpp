@@ -4,7 +4,9 @@
 // where the model knows nothing).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "grl/environments/environment.h"
 #include "grl/observation_models/observation_model.h"
@@ -120,6 +122,9 @@ learner: {type: predictor/model, differential: [1, 1], wrapping: [6.283185307179
 learned: {type: observation_model/approximated, control_step: 0.03, differential: [1, 1], wrapping: [6.283185307179586, 0],
           observation_min: task/observation_min, observation_max: task/observation_max, stddev_limit: 0.05,
           projector: samples, representation: llr}
+coarse: {type: observation_model/approximated, jacobian_step: 0.05, control_step: 0.03, differential: [1, 1],
+         wrapping: [6.283185307179586, 0], observation_min: task/observation_min, observation_max: task/observation_max,
+         stddev_limit: 0.05, projector: samples, representation: llr}
 reward: {type: observation_model/fixed_reward, control_step: 0.03, differential: [1, 1], wrapping: [6.283185307179586, 0],
          observation_min: task/observation_min, observation_max: task/observation_max,
          projector: samples, representation: llr, task: task}
@@ -177,6 +182,26 @@ TEST(ApproximatedObservationModel, PredictsNothingBeforeLearningAndThePendulumAf
   // Mean errors; one control step moves the velocity by up to about 3.6 rad/s.
   EXPECT_LT(err / predicted, 0.06);
   EXPECT_LT(reward_err / predicted, 0.3);
+
+  // Jacobian estimation through the learned model (central differences of its predictions)
+  // approximates the true model's at a few points, roughly: the local linear fits of 10
+  // neighbours give entries within about 50% (seed 3: at most 0.48 relative to |true| + 0.1).
+  // It needs a difference step wider than the neighbour spacing: with the default 0.001 a change
+  // of neighbours inside the difference can flip the sign of an entry.
+  double worst = 0;
+  for (const auto& [phi, omega, u] : {std::tuple{2.0, 1.0, 0.0}, std::tuple{4.0, -3.0, 1.0}, std::tuple{1.0, 5.0, -2.0}}) {
+    Observation at;
+    at.v = vec2(phi, omega);
+    const Vector a = Vector::Constant(1, u);
+    Matrix want, got;
+    ASSERT_TRUE(truth->linearize(at, a, &want));
+    ASSERT_TRUE(tree->get<ObservationModel>("coarse")->linearize(at, a, &got)) << phi << " " << omega;
+    ASSERT_EQ(got.rows(), 2);
+    ASSERT_EQ(got.cols(), 3);
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 3; ++j) worst = std::max(worst, std::fabs(got(i, j) - want(i, j)) / (std::fabs(want(i, j)) + 0.1));
+  }
+  EXPECT_LT(worst, 0.6) << "largest relative Jacobian error " << worst;
 }
 
 TEST(ApproximatedObservationModel, WrapsDifferentialDimensionsAcrossTheBoundary) {
@@ -200,6 +225,41 @@ TEST(ApproximatedObservationModel, WrapsDifferentialDimensionsAcrossTheBoundary)
   EXPECT_NEAR(next.v[0], 0.1, 1e-6);
   EXPECT_NEAR(next.v[1], 6, 1e-6);
   EXPECT_NEAR(r, -1, 1e-6);
+}
+
+// Where the stored neighbours disagree about the outcome (the model does not know the region), a
+// prediction whose spread exceeds stddev_limit times the observation range fails; a looser limit
+// predicts the neighbours' average.
+TEST(ApproximatedObservationModel, RefusesPredictionsWhoseNeighboursDisagreeBeyondTheLimit) {
+  auto tree = build(std::string(kLearned) + R"(
+loose: {type: observation_model/approximated, control_step: 0.03, differential: [1, 1], wrapping: [6.283185307179586, 0],
+        observation_min: task/observation_min, observation_max: task/observation_max, stddev_limit: 0.5,
+        projector: samples, representation: llr}
+)", 3);
+  auto* strict = tree->get<ObservationModel>("learned");  // stddev_limit 0.05
+  auto* loose = tree->get<ObservationModel>("loose");
+  auto* learner = tree->get<Predictor>("learner");
+  // Next to (1, 0) the velocity went up by 10 or down by 10 rad/s, alternately: a spread of 10
+  // rad/s against a velocity range of 24 pi (limits 3.8 and 37.7 rad/s).
+  Transition t;
+  for (int i = 0; i < 40; ++i) {
+    t.prev_obs = vec2(1 + 0.001 * i, 0);
+    t.prev_action = Vector::Zero(1);
+    t.obs = vec2(1 + 0.001 * i, i % 2 ? 10 : -10);
+    t.reward = -1;
+    learner->update(t);
+  }
+  learner->finalize();
+  Observation obs, next;
+  obs.v = vec2(1.02, 0);
+  double r = 0;
+  int terminal = 0;
+  strict->step(obs, Vector::Zero(1), &next, &r, &terminal);
+  EXPECT_EQ(next.v.size(), 0) << "neighbours 20 rad/s apart are no prediction within 0.05 of the range";
+  loose->step(obs, Vector::Zero(1), &next, &r, &terminal);
+  ASSERT_EQ(next.v.size(), 2);
+  EXPECT_NEAR(next.v[0], 1.02, 0.01);
+  EXPECT_LT(std::fabs(next.v[1]), 10);
 }
 
 TEST(ApproximatedObservationModel, RejectsARepresentationOfTheWrongSize) {
