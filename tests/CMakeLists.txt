@@ -14,3 +14,6 @@ gtest_discover_tests(grl_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 120
   PROPERTIES TIMEOUT 900)
+
+# grlc's JSON API (apps/grlc), tested without a browser in tests/apps/grlc_api_test.cpp.
+target_link_libraries(grl_tests PRIVATE grlc_api)

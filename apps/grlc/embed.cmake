@@ -1,0 +1,15 @@
+# Writes web_assets.cpp: the files of the page as string constants, so grlc is one
+# self-contained executable. Called with -DOUT=<file> -DFILES=<a;b;c>.
+set(code "// Generated from apps/grlc/web by embed.cmake; do not edit.\n#include \"web_assets.h\"\n#include <cstring>\n\nnamespace grlc {\nnamespace {\n")
+set(table "")
+set(i 0)
+foreach(f ${FILES})
+  file(READ ${f} content)
+  get_filename_component(name ${f} NAME)
+  string(APPEND code "const char kAsset${i}[] = R\"grlc_asset(${content})grlc_asset\";\n")
+  string(APPEND table "  if (std::strcmp(name, \"${name}\") == 0) return kAsset${i};\n")
+  math(EXPR i "${i} + 1")
+endforeach()
+string(APPEND code "}  // namespace\n\nconst char* web_asset(const std::string& name_string) {\n  const char* name = name_string.c_str();\n${table}  return nullptr;\n}\n\n}  // namespace grlc\n")
+file(WRITE ${OUT}.tmp "${code}")
+file(COPY_FILE ${OUT}.tmp ${OUT} ONLY_IF_DIFFERENT)
