@@ -5,12 +5,16 @@ add_library(grlc_api STATIC api.cpp json.cpp)
 target_include_directories(grlc_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grlc_api PUBLIC grl PRIVATE yaml-cpp)
 
-find_path(GRL_HTTPLIB_INCLUDE httplib.h)
-if(NOT GRL_HTTPLIB_INCLUDE)
+# Debian builds cpp-httplib as a shared library (libcpp-httplib.so, pkg-config cpp-httplib).
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(GRL_HTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+endif()
+if(NOT GRL_HTTPLIB_FOUND)
   message(STATUS "GRL grlc: disabled (cpp-httplib not found; install libcpp-httplib-dev)")
   return()
 endif()
-message(STATUS "GRL grlc: enabled (cpp-httplib in ${GRL_HTTPLIB_INCLUDE})")
+message(STATUS "GRL grlc: enabled (cpp-httplib ${GRL_HTTPLIB_VERSION})")
 
 set(GRLC_WEB ${CMAKE_CURRENT_SOURCE_DIR}/web/index.html ${CMAKE_CURRENT_SOURCE_DIR}/web/grlc.js
              ${CMAKE_CURRENT_SOURCE_DIR}/web/grlc.css)
@@ -22,8 +26,8 @@ add_custom_command(OUTPUT ${GRLC_ASSETS}
   DEPENDS ${GRLC_WEB} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMENT "Embedding the grlc web page")
 add_executable(grlc main.cpp ${GRLC_ASSETS})
-target_include_directories(grlc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GRL_HTTPLIB_INCLUDE})
-target_link_libraries(grlc PRIVATE grlc_api CLI11::CLI11 Threads::Threads)
+target_include_directories(grlc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grlc PRIVATE grlc_api PkgConfig::GRL_HTTPLIB CLI11::CLI11 Threads::Threads)
 
 # End-to-end test in headless Chromium (tests/apps/grlc_browser_test.py): builds the pendulum
 # SARSA configuration by clicking and typing, saves, runs and compares it. Skipped (exit code 77)
