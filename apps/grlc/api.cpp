@@ -587,9 +587,13 @@ Response Api::run(const Json& request) {
     return json_response(result);
   }
   const Json& config = request.at("config");
+  // Reported episodes are numbered by the learning trials before them (config facts 4.1), so
+  // progress counts learning trials: `trials` less the test trials among them.
+  int64_t trials = experiment_int(config, "trials", 0);
+  const int64_t interval = experiment_int(config, "test_interval", -1);
+  if (trials > 0 && interval >= 0) trials -= trials > interval ? (trials - interval - 1) / (interval + 1) + 1 : 0;
   std::string error;
-  const bool started = runner_.start(result.at("file").as_string(), run_directory_,
-                                     experiment_int(config, "trials", 0),
+  const bool started = runner_.start(result.at("file").as_string(), run_directory_, trials,
                                      experiment_int(config, "runs", 1), &error);
   result["started"] = started;
   result["message"] = error;

@@ -56,8 +56,9 @@ class Runner {
   Runner(const Runner&) = delete;
   Runner& operator=(const Runner&) = delete;
 
-  // Starts `grld --plain file` in `directory` ("" = the current one). False (and `error` set) if
-  // a run is active or the process cannot be started.
+  // Starts `grld --plain file` in `directory` ("" = the current one); `trials` (learning trials
+  // per run, 0 = unknown) and `runs` are for progress. False (and `error` set) if a run is
+  // active or the process cannot be started.
   bool start(const std::string& file, const std::string& directory, int64_t trials, int64_t runs,
              std::string* error);
   // Sends SIGINT (a second call sends SIGKILL).

@@ -99,7 +99,8 @@ TEST(GrlcCatalogue, ListsEveryRegisteredTypeWithItsDeclaration) {
 TEST(GrlcCatalogue, GivesTheParametersOfRoleDependentRequests) {
   // discretizer/uniform spans actions by default and states when requested as "observation"
   // (solver/vi asks for discretizer.observation).
-  const Json* uniform = find_type(grlc::catalogue(), "discretizer/uniform");
+  const Json catalogue = grlc::catalogue();
+  const Json* uniform = find_type(catalogue, "discretizer/uniform");
   ASSERT_NE(uniform, nullptr);
   EXPECT_EQ(find_param(uniform->at("parameters"), "min")->at("type").str(), "vector.action_min");
   const Json& observation = uniform->at("roles").at("observation");
@@ -239,7 +240,7 @@ TEST(GrlcApi, RunsGrldAndCollectsTheLearningCurve) {
   const Json status = Json::parse(call(api, "GET", "/api/status", Json(), "from=0").body);
   EXPECT_EQ(status.at("state").str(), "finished") << status.at("stderr").str();
   EXPECT_EQ(status.at("exit_code").as_number(), 0);
-  EXPECT_EQ(status.at("trials").as_number(), 22);
+  EXPECT_EQ(status.at("trials").as_number(), 20);  // learning trials: 22 less 2 tests
   // The test trials after every 10 learning trials are the reported episodes, numbered by the
   // learning trials before them (config facts 4.1): 10 and 20.
   const Json& points = status.at("points");

@@ -353,7 +353,7 @@ function applyValidation() {
     const input = e.querySelector(':scope > .line input');
     const sel = e.querySelector(':scope > .line select');
     const typed = input ? input.value : sel ? sel.value.replace(/^(ref|new):/, '') : '';
-    if (value !== typed && !(sel && sel.value.startsWith('new:'))) slot.textContent = '= ' + value;
+    if (value !== typed && value !== path && !(sel && sel.value.startsWith('new:'))) slot.textContent = '= ' + value;
   }
   if (v.ok) {
     setStatus('valid' + (v.warnings.length ? ' (' + v.warnings.length + ' warnings)' : ''), 'ok');
@@ -397,14 +397,15 @@ async function stop() { await api('/api/stop', {}); }
 async function poll() {
   const s = await api('/api/status?from=' + state.points.length);
   state.points.push(...s.points);
-  const trials = s.trials > 0 ? s.trials * s.runs : 0;
-  const done = s.trial >= 0 ? s.run * s.trials + s.trial + 1 : 0;
-  const pct = trials > 0 ? Math.min(100, 100 * done / trials) : (s.state === 'finished' ? 100 : 0);
+  // s.trial: learning trials before the last reported episode; s.trials: learning trials per run.
+  const total = s.trials > 0 ? s.trials * s.runs : 0;
+  const done = s.trial >= 0 ? s.run * s.trials + s.trial : 0;
+  const pct = s.state === 'finished' ? 100 : total > 0 ? Math.min(100, 100 * done / total) : 0;
   $('progress').style.width = pct.toFixed(1) + '%';
   let text = s.state;
   if (s.state === 'running' || s.count) {
-    text += ' | run ' + (s.run + 1) + '/' + s.runs + ' | trial ' + (s.trial + 1) + (s.trials ? '/' + s.trials : '') +
-            ' | ' + s.count + ' reported episodes';
+    text += ' | run ' + (s.run + 1) + '/' + s.runs + ' | learning trial ' + Math.max(0, s.trial) +
+            (s.trials ? '/' + s.trials : '') + ' | ' + s.count + ' reported episodes';
   }
   if (s.state !== 'running' && s.state !== 'idle') text += ' (exit code ' + s.exit_code + ')';
   $('run-state').textContent = text;
@@ -454,6 +455,7 @@ function drawCurve() {
   g.font = '11px sans-serif';
   g.fillText(y1.toFixed(1), 2, m.t + 10);
   g.fillText(y0.toFixed(1), 2, h - m.b);
+  g.fillText('return', 2, m.t + (h - m.t - m.b) / 2);
   g.fillText('trial ' + x0, m.l, h - 6);
   const last = 'trial ' + x1;
   g.fillText(last, w - m.r - g.measureText(last).width, h - 6);
