@@ -340,6 +340,30 @@ def main():
         assert points == len(rows), "the curve has %d points, the output file %d rows" % (points, len(rows))
         assert points > 100, "only %d points on the curve" % points
         print("run finished: %s; %d points on the learning curve" % (run_text, points))
+
+        # Run again and stop it from the page.
+        state_of = lambda: driver.attribute(driver.find("#run-state"), "data-state")  # noqa: E731
+        driver.click(driver.find("#run"))
+        wait_for(lambda: state_of() == "running" and
+                 int(driver.attribute(driver.find("#curve"), "data-points") or 0) >= 1, 120,
+                 "the second run to report an episode")
+        driver.click(driver.find("#stop"))
+        wait_for(lambda: state_of() == "stopped", 60, "the run to stop")
+        page.shot("stopped")
+        print("second run stopped:", driver.text(driver.find("#run-state")))
+
+        # An existing file opens as its tree and validates.
+        other = subprocess.Popen([args.grlc, reference, "--port", "0", "--grld", args.grld],
+                                 cwd=args.artifacts, stdout=subprocess.PIPE, text=True)
+        processes.append(other)
+        driver.go(other.stdout.readline().split("at ", 1)[1].split()[0])
+        page.settle(ok=True, timeout=60)
+        objects = len(driver.find_all("#tree .object"))
+        with open(reference) as f:
+            definitions = sum(1 for l in f if l.strip().startswith("type:"))
+        assert objects == definitions, "%d objects shown, the file defines %d" % (objects, definitions)
+        page.shot("loaded")
+        print("cfg/pendulum/sarsa_tc.yaml opens with its %d objects and validates" % objects)
         return 0
     finally:
         if driver:
