@@ -368,6 +368,7 @@ def main():
     finally:
         if driver:
             driver.quit()
+        shutil.rmtree(os.path.join(args.artifacts, "profile"), ignore_errors=True)
         for p in reversed(processes):
             p.terminate()
             try:
