@@ -4,4 +4,8 @@ foreach(app grld grlq)
 endforeach()
 
 # The configurator (apps/grlc): JSON API library always, web server when cpp-httplib is found.
+# enable_testing here so that ctest finds apps/grlc's browser test.
+if(GRL_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(grlc)

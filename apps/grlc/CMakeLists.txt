@@ -34,6 +34,10 @@ target_link_libraries(grlc PRIVATE grlc_api PkgConfig::GRL_HTTPLIB CLI11::CLI11 
 # without chromium and chromedriver.
 if(GRL_BUILD_TESTS)
   enable_testing()
+  # The system interpreter (the test needs only its standard library).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
   find_package(Python3 COMPONENTS Interpreter QUIET)
   if(Python3_Interpreter_FOUND)
     add_test(NAME grlc_browser
