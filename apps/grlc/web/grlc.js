@@ -308,16 +308,18 @@ function renderValueParam(path, node, p, params) {
 
 // --- Validation -------------------------------------------------------------------------------
 
+// Every change gets a new sequence number at once, so that the answer to a request sent before
+// it (still on its way) is not shown as the state of the changed configuration.
 function scheduleValidation() {
   clearTimeout(state.timer);
+  const seq = ++state.seq;
   setStatus('validating...', '');
-  state.timer = setTimeout(validateNow, 250);
+  state.timer = setTimeout(() => validateNow(seq), 250);
 }
 
-async function validateNow() {
-  const seq = ++state.seq;
+async function validateNow(seq) {
   const result = await api('/api/validate', {config: state.config});
-  if (seq !== state.seq) return;  // a newer change is being validated
+  if (seq !== state.seq) return;  // the configuration changed since
   state.validation = result;
   applyValidation();
 }
