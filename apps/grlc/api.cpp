@@ -51,8 +51,10 @@ Json from_node(const YAML::Node& n) {
       for (const auto& item : n) a.push_back(from_node(item));
       return a;
     }
-    case YAML::NodeType::Scalar: return Json(n.Scalar());
-    default: return Json("");
+    case YAML::NodeType::Scalar:
+      return Json(n.Scalar());
+    default:
+      return Json("");
   }
 }
 
@@ -92,10 +94,14 @@ YAML::Node to_node(const Json& j) {
       for (const Json& item : j.items()) s.push_back(to_node(item));
       return s;
     }
-    case Json::Type::kString: return value_node(j.as_string());
-    case Json::Type::kNumber: return YAML::Node(grl::text::format_double(j.as_number()));
-    case Json::Type::kBool: return YAML::Node(j.as_bool() ? "1" : "0");
-    case Json::Type::kNull: return YAML::Node();
+    case Json::Type::kString:
+      return value_node(j.as_string());
+    case Json::Type::kNumber:
+      return YAML::Node(grl::text::format_double(j.as_number()));
+    case Json::Type::kBool:
+      return YAML::Node(j.as_bool() ? "1" : "0");
+    case Json::Type::kNull:
+      return YAML::Node();
   }
   return YAML::Node();
 }
@@ -199,8 +205,7 @@ void object_paths(const Json& j, const std::string& path,
   if (j.is_object()) {
     if (const Json* t = j.find("type"); t && t->is_string() && !path.empty())
       out->emplace_back(path, t->as_string());
-    for (const auto& [k, v] : j.members())
-      object_paths(v, path.empty() ? k : path + "/" + k, out);
+    for (const auto& [k, v] : j.members()) object_paths(v, path.empty() ? k : path + "/" + k, out);
   } else if (j.is_array()) {
     for (size_t i = 0; i < j.items().size(); ++i)
       object_paths(j.items()[i], path + "/" + std::to_string(i), out);
@@ -271,8 +276,8 @@ Json validate(const Json& config) {
     const grl::Configurable* object = tree.find(path);
     if (object == nullptr || object->path() != path) continue;
     for (const ParamSpec& p : object->current_request()) {
-      const grl::Value* v = p.provided() ? object->configuration().find(p.name)
-                                          : tree.value(path + "/" + p.name);
+      const grl::Value* v =
+          p.provided() ? object->configuration().find(p.name) : tree.value(path + "/" + p.name);
       if (v == nullptr) v = object->configuration().find(p.name);
       if (v == nullptr || std::holds_alternative<std::monostate>(*v)) continue;
       values[path + "/" + p.name] = grl::value_to_string(*v);
@@ -385,8 +390,8 @@ void Runner::read_output(int out_fd, int err_fd) {
         std::string trial_s, steps_s, return_s;
         double trial = 0, steps = 0, ret = 0;
         if (!(is >> trial_s >> steps_s >> return_s)) continue;
-        if (!grl::text::parse_double(trial_s, &trial) || !grl::text::parse_double(steps_s, &steps) ||
-            !grl::text::parse_double(return_s, &ret))
+        if (!grl::text::parse_double(trial_s, &trial) ||
+            !grl::text::parse_double(steps_s, &steps) || !grl::text::parse_double(return_s, &ret))
           continue;
         if (static_cast<int64_t>(trial) < last_trial_) ++run_;  // trial numbers restart per run
         last_trial_ = static_cast<int64_t>(trial);
@@ -460,7 +465,9 @@ Json Runner::status(size_t from) const {
 
 namespace {
 
-Response json_response(const Json& j, int status = 200) { return {status, "application/json", j.dump()}; }
+Response json_response(const Json& j, int status = 200) {
+  return {status, "application/json", j.dump()};
+}
 
 Response error_response(int status, const std::string& message) {
   Json j = Json::object();
@@ -554,7 +561,8 @@ Response Api::save(const Json& request, bool for_run) {
   std::string file = request.at("file").str(file_);
   if (file.empty()) return error_response(400, "no file name to save to");
   const Json& config = request.at("config");
-  if (!config.is_object()) return error_response(400, "expected {file, config} with a config object");
+  if (!config.is_object())
+    return error_response(400, "expected {file, config} with a config object");
   Json result;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -591,7 +599,8 @@ Response Api::run(const Json& request) {
   // progress counts learning trials: `trials` less the test trials among them.
   int64_t trials = experiment_int(config, "trials", 0);
   const int64_t interval = experiment_int(config, "test_interval", -1);
-  if (trials > 0 && interval >= 0) trials -= trials > interval ? (trials - interval - 1) / (interval + 1) + 1 : 0;
+  if (trials > 0 && interval >= 0)
+    trials -= trials > interval ? (trials - interval - 1) / (interval + 1) + 1 : 0;
   std::string error;
   const bool started = runner_.start(result.at("file").as_string(), run_directory_, trials,
                                      experiment_int(config, "runs", 1), &error);

@@ -168,14 +168,30 @@ class Parser {
       if (i_ >= s_.size()) fail("unterminated escape");
       c = s_[i_++];
       switch (c) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
+        case '"':
+          out += '"';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '/':
+          out += '/';
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 't':
+          out += '\t';
+          break;
         case 'u': {
           unsigned code = hex4();
           if (code >= 0xD800 && code < 0xDC00 && s_.compare(i_, 2, "\\u") == 0) {
@@ -186,7 +202,8 @@ class Parser {
           utf8(code, &out);
           break;
         }
-        default: fail("unknown escape");
+        default:
+          fail("unknown escape");
       }
     }
     if (i_ >= s_.size()) fail("unterminated string");
@@ -216,11 +233,21 @@ std::string json_quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -283,8 +310,12 @@ std::string Json::dump() const {
 
 void Json::dump_to(std::string* out) const {
   switch (type_) {
-    case Type::kNull: *out += "null"; break;
-    case Type::kBool: *out += bool_ ? "true" : "false"; break;
+    case Type::kNull:
+      *out += "null";
+      break;
+    case Type::kBool:
+      *out += bool_ ? "true" : "false";
+      break;
     case Type::kNumber:
       if (std::isfinite(number_)) {
         *out += grl::text::format_double(number_);
@@ -292,7 +323,9 @@ void Json::dump_to(std::string* out) const {
         *out += "null";  // JSON has no infinities; ranges use null for "unbounded"
       }
       break;
-    case Type::kString: *out += json_quote(string_); break;
+    case Type::kString:
+      *out += json_quote(string_);
+      break;
     case Type::kArray:
       *out += '[';
       for (size_t i = 0; i < items_.size(); ++i) {

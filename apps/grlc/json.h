@@ -16,10 +16,10 @@ class Json {
   using Members = std::vector<std::pair<std::string, Json>>;
 
   Json() = default;
-  Json(std::nullptr_t) {}                                            // NOLINT
-  Json(bool b) : type_(Type::kBool), bool_(b) {}                     // NOLINT
-  Json(double d) : type_(Type::kNumber), number_(d) {}               // NOLINT
-  Json(int i) : type_(Type::kNumber), number_(i) {}                  // NOLINT
+  Json(std::nullptr_t) {}                                                     // NOLINT
+  Json(bool b) : type_(Type::kBool), bool_(b) {}                              // NOLINT
+  Json(double d) : type_(Type::kNumber), number_(d) {}                        // NOLINT
+  Json(int i) : type_(Type::kNumber), number_(i) {}                           // NOLINT
   Json(int64_t i) : type_(Type::kNumber), number_(static_cast<double>(i)) {}  // NOLINT
   Json(size_t i) : type_(Type::kNumber), number_(static_cast<double>(i)) {}   // NOLINT
   Json(std::string s) : type_(Type::kString), string_(std::move(s)) {}        // NOLINT

@@ -54,8 +54,10 @@ int main(int argc, char** argv) {
   app.add_option("file", file, "Configuration file to edit (created on save if it does not exist)");
   app.add_option("-p,--port", port, "TCP port on 127.0.0.1 (0 = any free port)")
       ->check(CLI::Range(0, 65535));
-  app.add_option("--grld", grld, "The deployer to run experiments with (default: grld next to grlc)");
-  app.add_option("--web", web_dir, "Serve the page from this directory instead of the built-in copy");
+  app.add_option("--grld", grld,
+                 "The deployer to run experiments with (default: grld next to grlc)");
+  app.add_option("--web", web_dir,
+                 "Serve the page from this directory instead of the built-in copy");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -83,9 +85,11 @@ int main(int argc, char** argv) {
     res.set_header("Cache-Control", "no-cache");
     res.set_content(body, content_type(name));
   };
-  server.Get("/", [&](const httplib::Request&, httplib::Response& res) { asset("index.html", res); });
-  server.Get(R"(/(grlc\.js|grlc\.css|index\.html))",
-             [&](const httplib::Request& req, httplib::Response& res) { asset(req.matches[1], res); });
+  server.Get("/",
+             [&](const httplib::Request&, httplib::Response& res) { asset("index.html", res); });
+  server.Get(
+      R"(/(grlc\.js|grlc\.css|index\.html))",
+      [&](const httplib::Request& req, httplib::Response& res) { asset(req.matches[1], res); });
   auto api_handler = [&](const httplib::Request& req, httplib::Response& res) {
     std::string query;
     for (const auto& [k, v] : req.params) query += (query.empty() ? "" : "&") + k + "=" + v;

@@ -2,9 +2,9 @@
 // errors at the parameter, saving YAML that grld runs, and runs of grld with their curve.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <chrono>
 #include <sstream>
 #include <thread>
 
@@ -39,7 +39,9 @@ std::string resolved(const std::string& yaml) {
   return tree.dump();
 }
 
-Json sarsa_config() { return grlc::config_from_yaml(read_file(source_path("cfg/pendulum/sarsa_tc.yaml"))); }
+Json sarsa_config() {
+  return grlc::config_from_yaml(read_file(source_path("cfg/pendulum/sarsa_tc.yaml")));
+}
 
 // A valid pendulum configuration that runs in a moment: 22 trials, two of them tests.
 Json short_config(const std::string& trials) {
@@ -197,11 +199,13 @@ TEST(GrlcApi, ServesTheCatalogueAndRejectsBadRequests) {
   EXPECT_EQ(Json::parse(r.body).size(), Registry::instance().types().size());
   EXPECT_EQ(api.handle("POST", "/api/validate", "", "{not json").status, 400);
   EXPECT_EQ(call(api, "GET", "/api/nothing").status, 404);
-  const Json no_file = Json::parse(call(api, "POST", "/api/save", [] {
-                                     Json b = Json::object();
-                                     b["config"] = Json::object();
-                                     return b;
-                                   }()).body);
+  const Json no_file = Json::parse(call(api, "POST", "/api/save",
+                                        [] {
+                                          Json b = Json::object();
+                                          b["config"] = Json::object();
+                                          return b;
+                                        }())
+                                       .body);
   EXPECT_FALSE(no_file.at("ok").as_bool());
 }
 
@@ -220,7 +224,8 @@ TEST(GrlcApi, SavesYamlThatGrldRunsUnchanged) {
   ASSERT_TRUE(saved.at("saved").as_bool());
   EXPECT_TRUE(saved.at("ok").as_bool());
   ASSERT_TRUE(fs::exists(file));
-  EXPECT_EQ(resolved(read_file(file)), resolved(read_file(source_path("cfg/pendulum/sarsa_tc.yaml"))));
+  EXPECT_EQ(resolved(read_file(file)),
+            resolved(read_file(source_path("cfg/pendulum/sarsa_tc.yaml"))));
   std::string out;
   EXPECT_EQ(run_command("cd " + dir + " && " + binary_path("grld") + " --dry-run " + file, &out), 0)
       << out;
