@@ -1,5 +1,6 @@
 // projector/tile_coding (algorithm facts B.1): hashed tile coding after Sutton's tiles, with
 // asymmetric offsets and a MurmurHash2-style hash of the integer tile coordinates.
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <climits>
@@ -63,6 +64,8 @@ class TileCodingProjector : public Projector {
     small_wrap_ = false;
     for (int64_t w : wrap_) small_wrap_ = small_wrap_ || (w != 0 && w < tilings_);
     fastmod_m_ = UINT64_MAX / static_cast<uint64_t>(memory_) + 1;
+    prefix_h_.assign(static_cast<size_t>(tilings_), 0);
+    work_h_.assign(static_cast<size_t>(tilings_), 0);
     claims_.clear();
     clear_cache();
     // The cache's buffers are sized here, so that filling an entry never allocates.
@@ -92,12 +95,21 @@ class TileCodingProjector : public Projector {
                std::vector<Projection>* out) const override {
     if (out->size() < variants.size()) out->resize(variants.size());
     const Eigen::Index n = in.size();
+    // The variants share the leading input dimensions, and the hash mixes dimensions in order,
+    // so without collision detection the hash state after those dimensions is computed once
+    // per tiling and shared (the same arithmetic, so the same indices).
+    const bool shared = safe_ == 0 && n > 0;
+    bool prefix_ready = false;
     for (size_t k = 0; k < variants.size(); ++k) {
       const Vector& v = variants[k];
       if (joined_.size() != n + v.size()) joined_.resize(n + v.size());
       joined_.head(n) = in;
       joined_.tail(v.size()) = v;
-      project(joined_, &(*out)[k], safe_ == 2);
+      if (shared) {
+        project(joined_, &(*out)[k], false, static_cast<size_t>(n), &prefix_ready);
+      } else {
+        project(joined_, &(*out)[k], safe_ == 2);
+      }
     }
   }
 
@@ -105,7 +117,10 @@ class TileCodingProjector : public Projector {
   // All tilings in one pass without divisions: for tiling j the offset of dimension i is
   // j(1 + 2i), so the residue (q_i - j(1 + 2i)) mod T is updated incrementally. The kernel is
   // instantiated per input dimension so that its state stays in registers.
-  void project(const Vector& in, Projection* out, bool claim) const {
+  // With prefix > 0 (no collision detection only), the hash state after the first `prefix`
+  // dimensions comes from prefix_h_, computed on first use (*prefix_ready).
+  void project(const Vector& in, Projection* out, bool claim, size_t prefix = 0,
+               bool* prefix_ready = nullptr) const {
     const size_t n = static_cast<size_t>(scale_.size());
     if (static_cast<size_t>(in.size()) != n) {
       throw ConfigError("input has " + std::to_string(in.size()) + " dimensions but 'resolution' has " +
@@ -124,7 +139,11 @@ class TileCodingProjector : public Projector {
         }
       }
     }
-    compute(in, out, claim);
+    if (prefix > 0 && prefix <= n && !claim && safe_ == 0) {
+      compute_prefixed(in, out, prefix, prefix_ready);
+    } else {
+      compute(in, out, claim);
+    }
     if (cached) {
       CacheEntry& e = cache_[cache_next_];
       cache_next_ = (cache_next_ + 1) % cache_.size();
@@ -172,6 +191,70 @@ class TileCodingProjector : public Projector {
       case 7: return kernel<7>(in, out->indices.data(), claim);
       case 8: return kernel<8>(in, out->indices.data(), claim);
       default: return kernel<0>(in, out->indices.data(), claim);
+    }
+  }
+
+  // The kernel below in two passes: hash states of the shared leading dimensions per tiling
+  // (once per set of variants), then the remaining dimensions and the tiling number.
+  void compute_prefixed(const Vector& in, Projection* out, size_t prefix, bool* prefix_ready) const {
+    const size_t n = static_cast<size_t>(scale_.size());
+    const size_t t = static_cast<size_t>(tilings_);
+    out->set_index(t);
+    const uint32_t h0 = 449u ^ static_cast<uint32_t>(n + 1);
+    if (!*prefix_ready) {
+      std::fill(prefix_h_.begin(), prefix_h_.end(), h0);
+      mix_dims(in, 0, prefix, prefix_h_.data());
+      *prefix_ready = true;
+    }
+    std::copy(prefix_h_.begin(), prefix_h_.end(), work_h_.begin());
+    mix_dims(in, prefix, n, work_h_.data());
+    constexpr uint32_t m = 0x5bd1e995;
+    const uint64_t mask = static_cast<uint64_t>(memory_) - 1;
+    int64_t* indices = out->indices.data();
+    for (size_t j = 0; j < t; ++j) {
+      uint32_t h = work_h_[j];
+      uint32_t k = static_cast<uint32_t>(j);
+      k *= m;
+      k ^= k >> 24;
+      k *= m;
+      h *= m;
+      h ^= k;
+      h ^= h >> 13;
+      h *= m;
+      h ^= h >> 15;
+      indices[j] = static_cast<int64_t>(power_of_two_ ? (h & mask) : reduce(h));
+    }
+  }
+
+  // Mixes input dimensions [first, last) into the hash states h[j] of all tilings, exactly as
+  // the kernel does for each tiling.
+  void mix_dims(const Vector& in, size_t first, size_t last, uint32_t* h) const {
+    constexpr uint32_t m = 0x5bd1e995;
+    const int64_t t = tilings_;
+    for (size_t i = first; i < last; ++i) {
+      double d = std::floor(in[static_cast<Eigen::Index>(i)] * scale_[static_cast<Eigen::Index>(i)]);
+      if (!(d >= -1e15)) d = -1e15;
+      if (d > 1e15) d = 1e15;
+      const int64_t q = static_cast<int64_t>(d);
+      const int64_t w = wrap_[i], st = step_[i];
+      int64_t r = positive_mod(q, t);
+      const int64_t base = w != 0 ? positive_mod(q, w) : q;
+      for (int64_t j = 0; j < t; ++j) {
+        int64_t c = base - r;
+        if (small_wrap_) [[unlikely]] {
+          while (c < 0 && w != 0) c += w;
+        } else {
+          c += w & -static_cast<int64_t>(c < 0);
+        }
+        uint32_t k = static_cast<uint32_t>(static_cast<int32_t>(c));
+        k *= m;
+        k ^= k >> 24;
+        k *= m;
+        h[j] *= m;
+        h[j] ^= k;
+        const int64_t next = r - st;
+        r = next + (t & -static_cast<int64_t>(next < 0));
+      }
     }
   }
 
@@ -276,6 +359,7 @@ class TileCodingProjector : public Projector {
   uint64_t fastmod_m_ = 1;
   mutable std::vector<int64_t> quantized_, residue_;
   mutable Vector joined_;
+  mutable std::vector<uint32_t> prefix_h_, work_h_;
   mutable SparseMap<int64_t> claims_;
   struct CacheEntry {
     Vector input;

@@ -20,22 +20,28 @@ class EnumeratedTrace : public Trace {
   void add(const Projection& p, double decay) override {
     if (decay < threshold_) clear();
     if (replacing_ && p.kind == Projection::Kind::kIndex) sort_incoming(p);
+    const bool remove = replacing_ && p.kind == Projection::Kind::kIndex;
+    const size_t mask = ring_.size() - 1;
     for (size_t k = 0; k < count_; ++k) {
-      TraceEntry& e = at(k);
+      const size_t s = (head_ + k) & mask;
+      TraceEntry& e = ring_[s];
       e.weight *= decay;
-      if (replacing_ && p.kind == Projection::Kind::kIndex && e.projection.kind == Projection::Kind::kIndex)
-        remove_shared(&e);
+      // An entry whose indices were all replaced already has nothing left to remove.
+      if (remove && e.projection.kind == Projection::Kind::kIndex && live_[s] != 0)
+        live_[s] = remove_shared(&e);
     }
     if (count_ == ring_.size()) grow();
-    TraceEntry& entry = at(count_);
+    const size_t s = (head_ + count_) & (ring_.size() - 1);
+    TraceEntry& entry = ring_[s];
     entry.projection.assign(p);
     entry.weight = 1.0;
     entry.decay = decay;
+    live_[s] = valid_indices(p);
     ++count_;
     total_decay_ *= decay;
     while (total_decay_ < threshold_ && count_ > 1) {
       total_decay_ /= at(0).decay;
-      head_ = (head_ + 1) % ring_.size();
+      head_ = (head_ + 1) & (ring_.size() - 1);
       --count_;
     }
   }
@@ -47,16 +53,33 @@ class EnumeratedTrace : public Trace {
   }
 
   size_t size() const override { return count_; }
-  const TraceEntry& entry(size_t i) const override { return ring_[(head_ + i) % ring_.size()]; }
+  const TraceEntry& entry(size_t i) const override { return ring_[(head_ + i) & (ring_.size() - 1)]; }
 
  private:
-  TraceEntry& at(size_t i) { return ring_[(head_ + i) % ring_.size()]; }
+  // The ring's size is always a power of two (8, 16, ...), so positions wrap with a mask.
+  TraceEntry& at(size_t i) { return ring_[(head_ + i) & (ring_.size() - 1)]; }
 
   void grow() {
-    std::vector<TraceEntry> bigger(std::max<size_t>(8, ring_.size() * 2));
-    for (size_t k = 0; k < count_; ++k) bigger[k] = std::move(at(k));
+    const size_t size = std::max<size_t>(8, ring_.size() * 2);
+    std::vector<TraceEntry> bigger(size);
+    std::vector<size_t> live(size, 0);
+    for (size_t k = 0; k < count_; ++k) {
+      const size_t s = ring_.empty() ? 0 : (head_ + k) & (ring_.size() - 1);
+      bigger[k] = std::move(ring_[s]);
+      live[k] = live_[s];
+    }
     ring_.swap(bigger);
+    live_.swap(live);
     head_ = 0;
+  }
+
+  // Number of indices a replacing trace could still remove from an entry (every feature of a
+  // dense projection counts as one, so dense entries are never skipped).
+  static size_t valid_indices(const Projection& p) {
+    if (p.kind != Projection::Kind::kIndex) return 1;
+    size_t n = 0;
+    for (int64_t idx : p.indices) n += idx != Projection::kInvalid;
+    return n;
   }
 
   // The incoming indices in a small open-addressing set, so that older entries can drop the
@@ -93,27 +116,43 @@ class EnumeratedTrace : public Trace {
   // entries lose the indices they share with the new projection. Representations normalise
   // weighted updates by the projection's squared norm; so that the remaining features of a
   // weighted entry keep the step they had, the entry's weight is scaled by the norm it kept.
-  void remove_shared(TraceEntry* e) const {
+  // Returns the number of valid indices the entry keeps.
+  size_t remove_shared(TraceEntry* e) const {
     Projection& old = e->projection;
     const bool weighted = !old.weights.empty();
+    size_t kept = 0;
+    if (!weighted) {
+      for (int64_t& idx : old.indices) {
+        if (idx == Projection::kInvalid) continue;
+        if (incoming(idx)) {
+          idx = Projection::kInvalid;
+        } else {
+          ++kept;
+        }
+      }
+      return kept;
+    }
     double before = 0, after = 0;
     for (size_t j = 0; j < old.indices.size(); ++j) {
       int64_t& idx = old.indices[j];
       if (idx == Projection::kInvalid) continue;
-      const double w2 = weighted ? old.weights[j] * old.weights[j] : 1.0;
+      const double w2 = old.weights[j] * old.weights[j];
       before += w2;
       if (incoming(idx)) {
         idx = Projection::kInvalid;
       } else {
         after += w2;
+        ++kept;
       }
     }
-    if (weighted && after < before) e->weight *= std::max(after, 0.001) / std::max(before, 0.001);
+    if (after < before) e->weight *= std::max(after, 0.001) / std::max(before, 0.001);
+    return kept;
   }
 
   bool replacing_;
   double threshold_;
   std::vector<TraceEntry> ring_;
+  std::vector<size_t> live_;  // per ring slot: valid indices left in the entry
   size_t head_ = 0, count_ = 0;
   double total_decay_ = 1.0;
   std::vector<int64_t> set_;
