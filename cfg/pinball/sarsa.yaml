@@ -1,6 +1,5 @@
 # Pinball: steer a ball around two blocks to (0.9, 0.9) with SARSA(lambda) and tile coding
-# (environment facts, section 8). The reference samples with softmax (tau 0.5); this sample uses
-# epsilon-greedy exploration.
+# (environment facts, section 8), with the reference's softmax exploration (tau 0.5).
 experiment:
   type: experiment/online_learning
   runs: 1
@@ -40,8 +39,8 @@ experiment:
         memory: experiment/agent/policy/projector/memory
         outputs: 1
       sampler:
-        type: sampler/epsilon_greedy
-        epsilon: [0.05]
+        type: sampler/softmax
+        tau: 0.5
     predictor:
       type: predictor/sarsa
       alpha: 0.8

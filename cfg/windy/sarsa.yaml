@@ -1,5 +1,5 @@
-# Windy gridworld (Sutton & Barto, example 6.5) with tabular SARSA: one tile per cell and action
-# (a single tiling of unit tiles), alpha 0.1, epsilon 0.1, gamma 1, lambda 0. Every episode is
+# Windy gridworld (Sutton & Barto, example 6.5) with tabular SARSA: projector/grid/index gives
+# one feature per cell and action (10 x 7 x 4 grid points over (X, Y, a)), alpha 0.1, epsilon 0.1, gamma 1, lambda 0. Every episode is
 # reported (no test episodes); the episode reward is minus the number of steps to the goal.
 experiment:
   type: experiment/online_learning
@@ -25,11 +25,12 @@ experiment:
         max: experiment/environment/task/action_max
         steps: [4]
       projector:
-        type: projector/tile_coding
-        tilings: 1
-        memory: 4096
-        safe: 1
-        resolution: [1, 1, 1]
+        type: projector/grid/index
+        discretizer:
+          type: discretizer/uniform
+          min: [0, 0, 0]
+          max: [9, 6, 3]
+          steps: [10, 7, 4]
       representation:
         type: representation/parameterized/linear
         init_min: [0]

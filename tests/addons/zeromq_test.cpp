@@ -179,13 +179,10 @@ TEST(CommunicatorEnvironment, PeerKilledMidEpisodeGivesAClearErrorAfterTheTimeou
   }
 }
 
-// With converter/state_action_converter (skipped until that type is in the build): observations
-// are remapped from the target's layout and actions into it.
+// With converter/state_action_converter: observations are remapped from the target's layout and
+// actions into it.
 TEST(CommunicatorEnvironment, ConverterRemapsStatesAndActions) {
   SKIP_WITHOUT_ZEROMQ();
-  if (Registry::instance().find("converter/state_action_converter") == nullptr) {
-    GTEST_SKIP() << "converter/state_action_converter is not in this build";
-  }
   const int port = free_port();
   auto tree = build(
       "environment:\n  type: environment/communicator\n  target_obs_dims: 3\n  target_action_dims: 2\n  tau: 1\n"

@@ -9,7 +9,6 @@ namespace grl {
 namespace {
 
 TEST(BatchLearningPendulum, SwingsUpFromRandomTransitions) {
-  if (!Registry::instance().find("predictor/expected_sarsa")) GTEST_SKIP() << "predictor/expected_sarsa is not built";
   const std::string dir = testing::temp_dir("batch_pendulum");
   for (uint64_t seed : {1, 2}) {
     ConfigTree::Options options;

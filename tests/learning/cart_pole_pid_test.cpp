@@ -11,7 +11,6 @@ namespace grl {
 namespace {
 
 TEST(CartPolePid, BalancesForTheWholeEpisode) {
-  if (!Registry::instance().find("task/cart_pole/balancing")) GTEST_SKIP() << "task/cart_pole/balancing is not built";
   const std::string dir = testing::temp_dir("cart_pole_pid");
   ConfigTree::Options options;
   options.seed = 1;

@@ -115,8 +115,8 @@ TEST(Dyna, SynchronousPlanningIsDeterministic) {
 // CMA-ES over an ANN policy on cart-pole balancing: a test return of at least 40 within 10,000
 // trials (the reference reaches about 41.5).
 TEST(BlackBox, CmaAnnBalancesTheCartPole) {
-  GRL_SKIP_UNLESS_REGISTERED("task/cart_pole/balancing");
-  GRL_SKIP_UNLESS_REGISTERED("mapping/policy/parameterized/action");
+  GRL_REQUIRE_REGISTERED("task/cart_pole/balancing");
+  GRL_REQUIRE_REGISTERED("mapping/policy/parameterized/action");
   const std::vector<double> c = curve("cfg/cart_pole/cma_ann.yaml", 1);
   ASSERT_FALSE(c.empty());
   EXPECT_GE(*std::max_element(c.begin(), c.end()), 40);

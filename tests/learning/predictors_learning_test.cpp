@@ -84,8 +84,6 @@ INSTANTIATE_TEST_SUITE_P(Predictors, ActorCriticSwingUp,
 // Cart-double-pole balancing with an actor-critic: 100-step episodes with at most 6.2 reward per
 // step; a test return above 550 within 2,500 trials (the reference reaches about 585).
 TEST(CartDoublePoleActorCritic, TestReturnAbove550Within2500Trials) {
-  if (Registry::instance().find("task/cart_double_pole/balancing") == nullptr)
-    GTEST_SKIP() << "task/cart_double_pole/balancing is not registered yet";
   auto tree = load("cfg/cart_double_pole/ac_tc.yaml", 1, {{"experiment/trials", "2500"}});
   const Vector curve = tree->get<Experiment>("experiment")->run();
   ASSERT_GT(curve.size(), 0);
@@ -93,17 +91,9 @@ TEST(CartDoublePoleActorCritic, TestReturnAbove550Within2500Trials) {
 }
 
 // Policy evaluation: after learning, V(s) agrees with the discounted Monte-Carlo return of the
-// (deterministic) policy from s within 5%. Until projector/rbf exists the configuration runs
-// with tile coding instead.
+// (deterministic) policy from s within 5%.
 TEST(TdPolicyEvaluation, LearnedValuesAgreeWithMonteCarloReturnsWithin5Percent) {
-  Overrides overrides;
-  if (Registry::instance().find("projector/rbf") == nullptr) {
-    overrides.emplace_back("experiment/agent/predictor/projector",
-                           "{type: projector/tile_coding, tilings: 16, memory: 8388608, "
-                           "resolution: [0.31415, 3.1415], "
-                           "wrapping: [6.283, 0]}");
-  }
-  auto tree = load("cfg/pendulum/td_rbf.yaml", 1, overrides);
+  auto tree = load("cfg/pendulum/td_rbf.yaml", 1);
   tree->get<Experiment>("experiment")->run();
 
   auto* env = tree->get<Environment>("experiment/environment");

@@ -174,11 +174,8 @@ TEST_P(LoggedPredictorTest, PretrainingIsNotExportedAgain) {
 INSTANTIATE_TEST_SUITE_P(Predictors, LoggedPredictorTest, ::testing::ValuesIn(cases()),
                          [](const auto& info) { return std::string(info.param.name); });
 
-// The same round trip through the CSV exporter and importer, once they are registered.
+// The same round trip through the CSV exporter and importer.
 TEST(LoggedPredictor, CsvLogRoundTrip) {
-  if (Registry::instance().find("exporter/csv") == nullptr ||
-      Registry::instance().find("importer/csv") == nullptr)
-    GTEST_SKIP() << "exporter/csv or importer/csv is not registered";
   const Case k = cases()[0];
   const std::string dir = temp_dir("logged_csv");
   std::vector<double> learned;

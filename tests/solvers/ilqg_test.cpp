@@ -97,8 +97,8 @@ TEST(Ilqg, PendulumTrajectoryCostsLessThanLqrFromTheSameStart) {
 }
 
 TEST(Ilqg, AcrobotRegulatorBeatsLqr) {
-  GRL_SKIP_UNLESS_REGISTERED("task/acrobot/regulator");
-  GRL_SKIP_UNLESS_REGISTERED("mapping/policy/parameterized/state_feedback");
+  GRL_REQUIRE_REGISTERED("task/acrobot/regulator");
+  GRL_REQUIRE_REGISTERED("mapping/policy/parameterized/state_feedback");
   auto ilqg = load("cfg/acrobot/ilqg.yaml");
   auto lqr = load("cfg/acrobot/lqr.yaml");
   const double r_ilqg = episode(*ilqg), r_lqr = episode(*lqr);

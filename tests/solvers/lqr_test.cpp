@@ -142,7 +142,7 @@ Vector closed_loop(const std::string& cfg, double* ret, int* steps) {
 }
 
 TEST(Lqr, PendulumRegulatorClosedLoopConverges) {
-  GRL_SKIP_UNLESS_REGISTERED("mapping/policy/parameterized/state_feedback");
+  GRL_REQUIRE_REGISTERED("mapping/policy/parameterized/state_feedback");
   double ret = 0;
   int steps = 0;
   const Vector final = closed_loop("cfg/pendulum/lqr.yaml", &ret, &steps);
@@ -153,8 +153,8 @@ TEST(Lqr, PendulumRegulatorClosedLoopConverges) {
 }
 
 TEST(Lqr, Flyer2dRegulatorClosedLoopConverges) {
-  GRL_SKIP_UNLESS_REGISTERED("mapping/policy/parameterized/state_feedback");
-  GRL_SKIP_UNLESS_REGISTERED("task/flyer2d/regulator");
+  GRL_REQUIRE_REGISTERED("mapping/policy/parameterized/state_feedback");
+  GRL_REQUIRE_REGISTERED("task/flyer2d/regulator");
   double ret = 0;
   int steps = 0;
   const Vector final = closed_loop("cfg/flyer2d/lqr.yaml", &ret, &steps);
@@ -163,8 +163,8 @@ TEST(Lqr, Flyer2dRegulatorClosedLoopConverges) {
 }
 
 TEST(Lqr, CartPoleRegulatorClosedLoopConverges) {
-  GRL_SKIP_UNLESS_REGISTERED("mapping/policy/parameterized/state_feedback");
-  GRL_SKIP_UNLESS_REGISTERED("task/cart_pole/regulator");
+  GRL_REQUIRE_REGISTERED("mapping/policy/parameterized/state_feedback");
+  GRL_REQUIRE_REGISTERED("task/cart_pole/regulator");
   double ret = 0;
   int steps = 0;
   const Vector final = closed_loop("cfg/cart_pole/lqr.yaml", &ret, &steps);

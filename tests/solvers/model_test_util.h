@@ -18,8 +18,9 @@ namespace grl::testing {
 
 inline bool registered(const std::string& type) { return Registry::instance().find(type) != nullptr; }
 
-#define GRL_SKIP_UNLESS_REGISTERED(type) \
-  if (!::grl::testing::registered(type)) GTEST_SKIP() << type << " is not registered yet"
+// Every type these tests use is part of the library: a missing one is a failure, not a skip.
+#define GRL_REQUIRE_REGISTERED(type) \
+  ASSERT_TRUE(::grl::testing::registered(type)) << type << " is not registered"
 
 // Pendulum state [theta, omega] (theta = 0 upright) after one control step with voltage u.
 inline void pendulum_step(const double x[2], double u, double out[2]) {
