@@ -59,9 +59,31 @@ const char* kProjectors[] = {
     // 7: grid index, 3 inputs, 11^3 grid
     "type: projector/grid/index\n  discretizer:\n    type: discretizer/uniform\n    min: [0, 0, 0]\n"
     "    max: [1, 1, 1]\n    steps: [11, 11, 11]\n",
+    // 8: identity (the input as a dense projection)
+    "type: projector/identity\n",
+    // 9: grid position, 3 inputs, 11^3 grid (the nearest grid point as a dense projection)
+    "type: projector/grid/position\n  discretizer:\n    type: discretizer/uniform\n    min: [0, 0, 0]\n"
+    "    max: [1, 1, 1]\n    steps: [11, 11, 11]\n",
+    // 10: union of a triangular RBF grid and tile coding (8 + 16 features)
+    "type: projector/multi\n  projector1:\n    type: projector/rbf\n    input_min: [0, 0, 0]\n"
+    "    input_max: [1, 1, 1]\n    steps: [11, 11, 11]\n  projector2:\n    type: projector/tile_coding\n"
+    "    resolution: [0.1, 0.1, 0.1]\n",
+    // 11: split on the first input (2 sets), triangular RBF grid over all three inputs
+    "type: projector/split\n  index: [1, 0, 0]\n  discretizer:\n    type: discretizer/uniform\n"
+    "    min: [0]\n    max: [1]\n    steps: [2]\n  projector:\n    type: projector/rbf\n"
+    "    input_min: [0, 0, 0]\n    input_max: [1, 1, 1]\n    steps: [11, 11, 11]\n",
+    // 12: peaked preprojector over the triangular RBF grid
+    "type: projector/pre/peaked\n  peaking: [2, 2, 2]\n  input_min: [0, 0, 0]\n  input_max: [1, 1, 1]\n"
+    "  projector:\n    type: projector/rbf\n    input_min: [0, 0, 0]\n    input_max: [1, 1, 1]\n"
+    "    steps: [11, 11, 11]\n",
+    // 13: scaling preprojector over the triangular RBF grid
+    "type: projector/pre/scaling\n  scaling: [0.5, 0.5, 0.5]\n  projector:\n    type: projector/rbf\n"
+    "    input_min: [0, 0, 0]\n    input_max: [1, 1, 1]\n    steps: [11, 11, 11]\n",
 };
-const char* kProjectorNames[] = {"fourier3", "fourier7", "rbf", "rbf_gauss", "tile_coding", "monomial3",
-                                 "pre_normalizing_fourier3", "grid_index"};
+const char* kProjectorNames[] = {"fourier3",    "fourier7",     "rbf",          "rbf_gauss",
+                                 "tile_coding", "monomial3",    "pre_normalizing_fourier3",
+                                 "grid_index",  "identity",     "grid_position", "multi_rbf_tc",
+                                 "split_rbf",   "pre_peaked_rbf", "pre_scaling_rbf"};
 
 void BM_Project(benchmark::State& state) {
   const int which = static_cast<int>(state.range(0));
@@ -79,7 +101,7 @@ void BM_Project(benchmark::State& state) {
   }
   per_feature(state, static_cast<double>(total) / static_cast<double>(state.iterations()));
 }
-BENCHMARK(BM_Project)->DenseRange(0, 7);
+BENCHMARK(BM_Project)->DenseRange(0, 13);
 
 // Q-policy style: a 2-D state with 3 discrete actions. Specialised multi-variant projection
 // against the default (concatenate, then project each) of the Projector base class.
@@ -129,7 +151,47 @@ void BM_LinearReadUpdate(benchmark::State& state) {
   benchmark::DoNotOptimize(sink);
   per_feature(state, static_cast<double>(total) / 64.0);
 }
-BENCHMARK(BM_LinearReadUpdate)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4);
+BENCHMARK(BM_LinearReadUpdate)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Arg(10)->Arg(11);
+
+// Value + update of the composite representations on tile coding (16 binary features):
+// 0 = representation/dictionary (keyed by the projection; all 64 keys present after warm-up),
+// 1 = representation/additive of two linear representations (both learning),
+// 2 = a single linear representation for comparison.
+void BM_CompositeReadUpdate(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  const char* linear = "    type: representation/parameterized/linear\n    memory: projector/memory\n";
+  std::string yaml = std::string("projector:\n  ") + kProjectors[4];
+  if (which == 0) {
+    state.SetLabel("dictionary");
+    yaml += "representation:\n  type: representation/dictionary\n";
+  } else if (which == 1) {
+    state.SetLabel("additive(linear, linear)");
+    yaml += std::string("representation:\n  type: representation/additive\n  representation1:\n") + linear +
+            "  representation2:\n" + linear;
+  } else {
+    state.SetLabel("linear");
+    yaml += std::string("representation:\n") + linear;
+  }
+  auto tree = build(yaml);
+  auto* projector = tree->get<Projector>("projector");
+  auto* r = tree->get<Representation>("representation");
+  const std::vector<Vector> xs = inputs(3);
+  std::vector<Projection> ps(64);
+  for (size_t k = 0; k < 64; ++k) {
+    projector->project(xs[k], &ps[k]);
+    r->update(ps[k], 0.001);
+  }
+  size_t i = 0;
+  double sink = 0;
+  for (auto _ : state) {
+    const Projection& p = ps[i++ & 63];
+    sink += r->value(p);
+    r->update(p, 0.001);
+  }
+  benchmark::DoNotOptimize(sink);
+  per_feature(state, 16);
+}
+BENCHMARK(BM_CompositeReadUpdate)->DenseRange(0, 2);
 
 // Sample projectors with 2000 stored samples of a 3-D input; LLR read (order 0 and 1) on top.
 void BM_SampleProjectRead(benchmark::State& state) {

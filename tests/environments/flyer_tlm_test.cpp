@@ -121,6 +121,23 @@ TEST(TlmDynamics, DerivativeMatchesEquationsAtAChosenState) {
   EXPECT_GE(fast[3], 0);
 }
 
+// The arm is symmetric under mirroring both joint angles, both rates and both torques.
+TEST(TlmDynamics, MirroredStateAndTorquesGiveMirroredTrajectories) {
+  auto tree = build(tlm("task/tlm/balancing"));
+  auto* model = tree->get<Model>("environment/model");
+  Vector a = constant({0.4, -1.2, 1.0, -2.0, 0}), b = a, na, nb;
+  b.head(4) = -b.head(4);
+  for (int k = 0; k < 100; ++k) {
+    const double u1 = 1.5 * std::cos(0.2 * k), u2 = std::sin(0.3 * k);
+    model->step(a, constant({u1, u2}), &na);
+    model->step(b, constant({-u1, -u2}), &nb);
+    a = na;
+    b = nb;
+  }
+  EXPECT_GT(std::fabs(a[1] + 1.2), 0.1);  // it moved
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(a[i], -b[i], 1e-9) << i;
+}
+
 TEST(TlmDynamics, EnergyDecreasesByTheDampingWork) {
   // No gravity: without torque the kinetic energy only drops by the viscous work
   // integral of b1 w1^2 + b2 w2^2.

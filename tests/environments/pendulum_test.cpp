@@ -113,6 +113,26 @@ TEST(PendulumDynamics, UprightIsUnstableAndVoltageAcceleratesPositively) {
   EXPECT_DOUBLE_EQ(xd[0], 2.0);
 }
 
+// Mirroring theta -> -theta (about upright, so also about hanging down) and the voltage gives the
+// mirrored trajectory: the equations are odd in (theta, omega, u).
+TEST(PendulumDynamics, MirroredStateAndVoltageGiveMirroredTrajectories) {
+  auto tree = testing::build(pendulum_yaml(kSwingup));
+  auto* model = tree->get<Model>("environment/model");
+  ASSERT_NE(model, nullptr);
+  Vector a = vec({2.5, -3.0, 0}), b = vec({-2.5, 3.0, 0}), na, nb;
+  for (int k = 0; k < 200; ++k) {
+    const double u = 3 * std::cos(0.15 * k);
+    model->step(a, vec({u}), &na);
+    model->step(b, vec({-u}), &nb);
+    a = na;
+    b = nb;
+  }
+  EXPECT_GT(std::fabs(a[0] - 2.5), 0.5);  // it moved
+  EXPECT_NEAR(a[0], -b[0], 1e-9);
+  EXPECT_NEAR(a[1], -b[1], 1e-7);
+  EXPECT_EQ(a[2], b[2]);
+}
+
 // --- Swing-up task ----------------------------------------------------------------------------
 
 TEST(PendulumSwingup, EnvironmentStepIntegratesFromTheHangingStart) {
