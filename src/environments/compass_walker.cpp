@@ -457,8 +457,11 @@ class CompassWalkerVrefuTask : public CompassWalkerVrefTask {
   double control_cost(const Vector& a) const override { return kTorqueCost * a[0] * a[0]; }
 };
 
+// task/compass_walker/lc and lcu are the reference's older names of this task (config facts,
+// section 7).
 GRL_REGISTER_TYPE(CompassWalkerVrefuTask, "task/compass_walker/vrefu",
-                  "Compass walker tracking velocity task with controls minimization");
+                  "Compass walker tracking velocity task with controls minimization",
+                  "task/compass_walker/lc", "task/compass_walker/lcu");
 
 }  // namespace
 }  // namespace grl
