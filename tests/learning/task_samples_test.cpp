@@ -116,7 +116,7 @@ TEST(LearningPendulum, MultiPredictorLearnsLikeSarsaAndTrainsTheSecondPredictor)
   auto* v = tree.get<Representation>("experiment/agent/predictor/predictor2/representation");
   ASSERT_TRUE(projector && v);
   Projection p;
-  projector->project(make_vector({0, 0}), &p);  // hanging down at rest: the start state
+  projector->project(Vector::Zero(2), &p);  // hanging down at rest (phi = 0): the start state
   const double v_down = v->value(p);
   EXPECT_LT(v_down, -10);
   const double reward_min = -5 * M_PI * M_PI - 0.1 * (12 * M_PI) * (12 * M_PI) - 9;

@@ -189,5 +189,39 @@ TEST(IterativeRepresentation, SavesItsTrainingSetAndTheDownstreamItsOwnState) {
   EXPECT_EQ(rb->value(dense(vec({1}))), 3);
 }
 
+// representation/additive holds no state of its own: save, load and reset reach both
+// sub-representations through walk.
+TEST(AdditiveRepresentation, SaveLoadAndResetReachBothParts) {
+  const std::string dir = testing::temp_dir("additive_save");
+  const std::string yaml =
+      "representation:\n  type: representation/additive\n"
+      "  representation1:\n    type: representation/parameterized/linear\n    memory: 8\n"
+      "    init_min: [0]\n    init_max: [0]\n"
+      "  representation2:\n    type: representation/parameterized/linear\n    memory: 8\n"
+      "    init_min: [0]\n    init_max: [0]\n";
+  Projection p;
+  p.set_index(1);
+  p.indices[0] = 3;
+  auto a = testing::build(yaml);
+  auto* ra = a->get<Representation>("representation");
+  ra->update(p, 2.0);  // both learn: each part takes half of the correction
+  const double v1 = a->get<Representation>("representation/representation1")->value(p);
+  const double v2 = a->get<Representation>("representation/representation2")->value(p);
+  ASSERT_NEAR(v1, 1.0, 1e-12);
+  ASSERT_NEAR(v2, 1.0, 1e-12);
+  ra->walk(message("save", dir + "/a-"));
+
+  auto b = testing::build(yaml);
+  auto* rb = b->get<Representation>("representation");
+  EXPECT_EQ(rb->value(p), 0);
+  rb->walk(message("load", dir + "/a-"));
+  EXPECT_EQ(b->get<Representation>("representation/representation1")->value(p), v1);
+  EXPECT_EQ(b->get<Representation>("representation/representation2")->value(p), v2);
+  EXPECT_EQ(rb->value(p), v1 + v2);
+
+  rb->reset();
+  EXPECT_EQ(rb->value(p), 0);
+}
+
 }  // namespace
 }  // namespace grl
