@@ -68,10 +68,10 @@ const char* kProjectors[] = {
     "type: projector/multi\n  projector1:\n    type: projector/rbf\n    input_min: [0, 0, 0]\n"
     "    input_max: [1, 1, 1]\n    steps: [11, 11, 11]\n  projector2:\n    type: projector/tile_coding\n"
     "    resolution: [0.1, 0.1, 0.1]\n",
-    // 11: split on the first input (2 sets), triangular RBF grid over all three inputs
+    // 11: split on the first input (2 sets), triangular RBF grid over the other two inputs
     "type: projector/split\n  index: [1, 0, 0]\n  discretizer:\n    type: discretizer/uniform\n"
     "    min: [0]\n    max: [1]\n    steps: [2]\n  projector:\n    type: projector/rbf\n"
-    "    input_min: [0, 0, 0]\n    input_max: [1, 1, 1]\n    steps: [11, 11, 11]\n",
+    "    input_min: [0, 0]\n    input_max: [1, 1]\n    steps: [11, 11]\n",
     // 12: peaked preprojector over the triangular RBF grid
     "type: projector/pre/peaked\n  peaking: [2, 2, 2]\n  input_min: [0, 0, 0]\n  input_max: [1, 1, 1]\n"
     "  projector:\n    type: projector/rbf\n    input_min: [0, 0, 0]\n    input_max: [1, 1, 1]\n"
