@@ -1,9 +1,6 @@
 # Pendulum swing-up with an actor-critic over discrete actions (predictor/ac/probability) and tile
 # coding: a TD(lambda) state-value critic and action preferences p(s, a) += beta delta; the policy
-# is a softmax over the preferences (algorithm facts B.5): mapping/policy/value/q reads p(s, a) of
-# every discrete action and sampler/softmax with tau 1 draws a with probability proportional to
-# exp(p(s, a)). (mapping/policy/action_probability reads its representation as the probabilities
-# themselves, which suits a representation of probabilities, not of preferences.)
+# draws actions with probabilities proportional to exp(p(s, a)).
 # Run it with: grld cfg/pendulum/ac_probability_tc.yaml
 experiment:
   type: experiment/online_learning
@@ -28,7 +25,7 @@ experiment:
   agent:
     type: agent/td
     policy:
-      type: mapping/policy/value/q
+      type: mapping/policy/action_probability
       discretizer:
         type: discretizer/uniform
         min: experiment/environment/task/action_min
@@ -47,9 +44,6 @@ experiment:
         init_max: [0]
         memory: experiment/agent/policy/projector/memory
         outputs: 1
-      sampler:
-        type: sampler/softmax
-        tau: 1
     predictor:
       type: predictor/ac/probability
       alpha: 0.2
