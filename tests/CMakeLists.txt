@@ -14,3 +14,13 @@ gtest_discover_tests(grl_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 120
   PROPERTIES TIMEOUT 900)
+
+# Release vs Debug determinism (scripts/determinism, docs/reliability.md): enabled only when the
+# bin directory of a second build is given, e.g.
+#   cmake --preset release -DGRL_COMPARE_BIN_DIR=$PWD/build/dev/bin
+set(GRL_COMPARE_BIN_DIR "" CACHE PATH "bin directory of another build to compare outputs with")
+if(GRL_COMPARE_BIN_DIR)
+  add_test(NAME determinism_between_builds
+    COMMAND ${CMAKE_SOURCE_DIR}/scripts/determinism $<TARGET_FILE_DIR:grld> ${GRL_COMPARE_BIN_DIR})
+  set_tests_properties(determinism_between_builds PROPERTIES TIMEOUT 1800)
+endif()

@@ -1,0 +1,341 @@
+// The conformance suite: one case per registered type. Each type is built from a minimal valid
+// configuration generated from its declared parameters (required objects are filled with a
+// companion of the requested kind, defaults are left to the declaration), or from a hand-written
+// fixture where it needs specific companions. Then:
+//   - the built configuration is written back as YAML, rebuilt, and must dump identically;
+//   - `reset` is sent to the whole tree;
+//   - environments, agents, policies, projectors and representations are exercised for a few
+//     steps, their outputs must be finite, and the same steps after a second reset must give the
+//     same outputs (reset restores the initial state, including random streams).
+// A type that cannot be built this way fails; the only exclusions are listed in kExcluded with
+// the reason and the test that covers them instead.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "grl/agents/agent.h"
+#include "grl/core/configurable.h"
+#include "grl/core/tree.h"
+#include "grl/environments/environment.h"
+#include "grl/policies/policy.h"
+#include "grl/projectors/projection.h"
+#include "grl/projectors/projector.h"
+#include "grl/representations/representation.h"
+
+namespace grl::testing {
+namespace {
+
+// Types that need an external process or service to be built at all. Each is covered by the
+// named test, which starts what the type needs.
+const std::map<std::string, std::string> kExcluded = {
+    // A ROS node: needs a ROS master (roscore). tests/addons/ros/ drives it with one.
+    {"communicator/ros", "tests/addons/ros (needs roscore)"},
+};
+
+// Shared objects that companions refer to: the pendulum swing-up, a discretizer of its action,
+// tile-coding projectors of observations (2-D) and observation-action pairs (3-D), linear
+// representations on them and a greedy Q policy.
+const char* kContext = R"(env:
+  type: environment/modeled
+  model: {type: model/dynamical, dynamics: {type: dynamics/pendulum}}
+  task: {type: task/pendulum/swingup}
+disc: {type: discretizer/uniform, min: env/task/action_min, max: env/task/action_max, steps: [3]}
+po: {type: projector/tile_coding, tilings: 4, memory: 4096, resolution: [0.5, 5]}
+pp: {type: projector/tile_coding, tilings: 4, memory: 4096, resolution: [0.5, 5, 3]}
+rq: {type: representation/parameterized/linear, memory: 4096, outputs: 1}
+rv: {type: representation/parameterized/linear, memory: 4096, outputs: 1}
+ra: {type: representation/parameterized/linear, memory: 4096, outputs: 1, init_min: [0], init_max: [0]}
+q:
+  type: mapping/policy/value/q
+  discretizer: disc
+  projector: pp
+  representation: rq
+  sampler: {type: sampler/greedy}
+)";
+
+// Companions by requested type string (longest prefix of "base.role" wins).
+const std::vector<std::pair<std::string, std::string>> kCompanions = {
+    {"environment", "env"},
+    {"model", "env/model"},
+    {"dynamics", "env/model/dynamics"},
+    {"task", "env/task"},
+    {"discretizer", "disc"},
+    {"projector", "po"},
+    {"projector.pair", "pp"},
+    {"representation", "rv"},
+    {"representation.value/action", "rq"},
+    {"representation.action", "ra"},
+    {"representation/parameterized.action", "ra"},
+    {"trace", "{type: trace/enumerated/replacing}"},
+    {"sampler", "{type: sampler/greedy}"},
+    {"mapping", "q"},
+    {"mapping/policy", "q"},
+    {"mapping/policy/value", "q"},
+    {"mapping/policy/parameterized",
+     "{type: mapping/policy/parameterized/action, projector: po, representation: ra}"},
+    {"agent", "{type: agent/fixed, policy: q}"},
+    {"predictor", "{type: predictor/sarsa, projector: pp, representation: rq}"},
+    {"signal/vector", "{type: signal/vector}"},
+    {"random_generator", "{type: random_generator/uniform}"},
+};
+
+// Hand-written configurations of `obj` for types whose companions must fit together in a way the
+// generic companions do not (written after the context).
+const std::map<std::string, std::string> kFixtures = {
+};
+
+// The object under test is always at `obj`.
+std::string companion_for(const ParamSpec& ps) {
+  const std::string want = ps.type_string();
+  size_t best = 0;
+  std::string found;
+  for (const auto& [prefix, yaml] : kCompanions) {
+    if (want.rfind(prefix, 0) == 0 && prefix.size() > best &&
+        (want.size() == prefix.size() || want[prefix.size()] == '.' ||
+         want[prefix.size()] == '/')) {
+      best = prefix.size();
+      found = yaml;
+    }
+  }
+  return found;
+}
+
+struct Case {
+  std::string type;
+  std::string yaml;
+  std::string problem;  // why no configuration could be generated
+};
+
+Case make_case(const TypeInfo& info) {
+  Case c{info.name, "", ""};
+  auto fixture = kFixtures.find(info.name);
+  if (fixture != kFixtures.end()) {
+    c.yaml = std::string(kContext) + fixture->second;
+    return c;
+  }
+  std::ostringstream os;
+  os << kContext << "obj:\n  type: " << info.name << "\n";
+  for (const ParamSpec& ps : info.request()) {
+    if (ps.provided() || ps.optional) continue;
+    if (ps.is_object()) {
+      const std::string companion = companion_for(ps);
+      if (companion.empty()) {
+        c.problem = "no companion for required parameter '" + ps.name + "' (" + ps.type_string() +
+                    "): add one to kCompanions or a fixture to kFixtures";
+        return c;
+      }
+      os << "  " << ps.name << ": " << (ps.kind == ParamKind::kObjectList ? "[" : "") << companion
+         << (ps.kind == ParamKind::kObjectList ? "]" : "") << "\n";
+    } else if (ps.kind == ParamKind::kString && !ps.options.empty()) {
+      os << "  " << ps.name << ": " << ps.options.front() << "\n";
+    } else if (ps.kind == ParamKind::kString) {
+      c.problem = "required string parameter '" + ps.name + "' needs a fixture in kFixtures";
+      return c;
+    }
+  }
+  c.yaml = os.str();
+  return c;
+}
+
+std::vector<std::string> conformance_types() {
+  std::vector<std::string> out;
+  for (const TypeInfo* t : Registry::instance().types()) {
+    if (t->name.find("test") != std::string::npos) continue;  // test-only types, by rule
+    out.push_back(t->name);
+  }
+  return out;
+}
+
+bool finite(const Vector& v) { return v.allFinite(); }
+
+void reset_all(ConfigTree* tree) {
+  for (const std::string& key : tree->top_level_keys()) {
+    if (Configurable* c = tree->find(key)) c->reset(0);
+  }
+}
+
+// The action dimension of an environment: its task's provided action_dims, wherever it sits.
+Vector zero_action(const ConfigTree& tree, const std::string& env) {
+  for (const std::string& sub : {"/task", "/environment/task", "/environment/environment/task",
+                                 "/environment/task/task", "/model/task", "/sandbox/task"}) {
+    if (const Value* v = tree.value(env + sub + "/action_dims")) {
+      if (auto* n = std::get_if<int64_t>(v)) return Vector::Zero(*n);
+    }
+    if (const Value* v = tree.value(env + sub + "/action_min")) {
+      if (auto* x = std::get_if<Vector>(v)) return Vector::Zero(x->size());
+    }
+  }
+  return Vector::Zero(1);
+}
+
+// Runs a few steps of whatever the object is, appending every output to `trace`.
+void exercise(ConfigTree* tree, Configurable* obj, std::vector<double>* trace) {
+  auto record = [&](const Vector& v, const std::string& what) {
+    ASSERT_TRUE(finite(v)) << what << " is not finite: " << v.transpose();
+    for (Eigen::Index i = 0; i < v.size(); ++i) trace->push_back(v[i]);
+  };
+  auto* ctx_env = tree->get<Environment>("env");
+  ASSERT_NE(ctx_env, nullptr);
+  Observation obs;
+  double reward = 0;
+  int terminal = 0;
+
+  if (auto* env = dynamic_cast<Environment*>(obj)) {
+    const Vector a = zero_action(*tree, "obj");
+    env->start(0, &obs);
+    record(obs.v, "first observation");
+    for (int i = 0; i < 5 && terminal == 0; ++i) {
+      const double tau = env->step(a, &obs, &reward, &terminal);
+      record(obs.v, "observation");
+      ASSERT_TRUE(std::isfinite(reward) && std::isfinite(tau)) << reward << " " << tau;
+      trace->push_back(reward);
+    }
+    return;
+  }
+  ctx_env->start(0, &obs);
+  const Vector action0 = zero_action(*tree, "env");
+  if (auto* agent = dynamic_cast<Agent*>(obj)) {
+    Action a;
+    agent->start(obs, &a);
+    record(a.v, "first action");
+    for (int i = 0; i < 5; ++i) {
+      const double tau = ctx_env->step(a.v.size() == action0.size() ? a.v : action0, &obs, &reward,
+                                       &terminal);
+      if (i == 4 || terminal != 0) {
+        agent->end(tau, obs, reward);
+        break;
+      }
+      agent->step(tau, obs, reward, &a);
+      record(a.v, "action");
+    }
+    return;
+  }
+  if (auto* policy = dynamic_cast<Policy*>(obj)) {
+    Action a;
+    for (int i = 0; i < 5 && terminal == 0; ++i) {
+      policy->act(0.03 * i, obs, &a);
+      record(a.v, "action");
+      ctx_env->step(a.v.size() == action0.size() ? a.v : action0, &obs, &reward, &terminal);
+    }
+    return;
+  }
+  auto project = [&](const Projector& p, Projection* out) {
+    // Observation projectors take the 2-D pendulum state, pair projectors state and action.
+    try {
+      p.project(obs.v, out);
+    } catch (const ConfigError&) {
+      Vector pair(obs.v.size() + 1);
+      pair << obs.v, 0.0;
+      p.project(pair, out);
+    }
+  };
+  auto record_projection = [&](const Projection& p, size_t memory) {
+    if (p.kind == Projection::Kind::kDense) {
+      record(p.dense, "dense projection");
+      return;
+    }
+    for (int64_t i : p.indices) {
+      ASSERT_GE(i, 0);
+      if (memory > 0) ASSERT_LT(static_cast<size_t>(i), memory);
+      trace->push_back(static_cast<double>(i));
+    }
+    for (double w : p.weights) {
+      ASSERT_TRUE(std::isfinite(w));
+      trace->push_back(w);
+    }
+  };
+  if (auto* projector = dynamic_cast<Projector*>(obj)) {
+    Projection p;
+    for (int i = 0; i < 3; ++i) {
+      project(*projector, &p);
+      record_projection(p, projector->memory());
+      ctx_env->step(action0, &obs, &reward, &terminal);
+    }
+    return;
+  }
+  if (auto* rep = dynamic_cast<Representation*>(obj)) {
+    // The representation reads projections of the fixture's `xp` (default: the 3-D tile coding).
+    const std::string with = tree->find("xp") ? "xp" : "pp";
+    auto* projector = tree->get<Projector>(with);
+    ASSERT_NE(projector, nullptr) << with;
+    Projection p;
+    Vector out;
+    for (int i = 0; i < 3; ++i) {
+      project(*projector, &p);
+      rep->read(p, &out);
+      record(out, "representation output");
+      rep->update(p, Vector::Constant(static_cast<Eigen::Index>(rep->outputs()), 0.1));
+      rep->finalize();
+      rep->read(p, &out);
+      record(out, "representation output after update");
+      ctx_env->step(action0, &obs, &reward, &terminal);
+    }
+  }
+}
+
+class Conformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Conformance, BuildsDumpsIdenticallyResetsAndRunsFinite) {
+  const TypeInfo& info = Registry::instance().resolve(GetParam());
+  if (kExcluded.count(info.name)) GTEST_SKIP() << "covered by " << kExcluded.at(info.name);
+  const Case c = make_case(info);
+  ASSERT_TRUE(c.problem.empty()) << c.problem;
+  SCOPED_TRACE(c.yaml);
+
+  ConfigTree tree;
+  tree.load_string(c.yaml, "conformance.yaml");
+  ASSERT_NO_THROW(tree.instantiate());
+  Configurable* obj = tree.find("obj");
+  ASSERT_NE(obj, nullptr);
+  EXPECT_EQ(obj->type_name(), info.name);
+
+  // Write back and rebuild: the same objects, the same dump.
+  const std::string dumped = tree.dump();
+  ConfigTree again;
+  again.load_string(dumped, "dumped.yaml");
+  ASSERT_NO_THROW(again.instantiate()) << dumped;
+  EXPECT_EQ(again.dump(), dumped);
+  ASSERT_NE(again.find("obj"), nullptr);
+  EXPECT_EQ(again.find("obj")->type_name(), info.name);
+
+  // reset, then a few steps twice, each after a reset: finite and identical.
+  std::vector<double> first, second;
+  ASSERT_NO_THROW(reset_all(&tree));
+  ASSERT_NO_FATAL_FAILURE(exercise(&tree, obj, &first));
+  ASSERT_NO_THROW(reset_all(&tree));
+  ASSERT_NO_FATAL_FAILURE(exercise(&tree, obj, &second));
+  EXPECT_EQ(first, second) << "the steps after a reset differ from the first ones";
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, Conformance, ::testing::ValuesIn(conformance_types()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
+
+// The tables stay honest: fixtures and exclusions name registered types (add-on types only when
+// their add-on is built), and the exclusion table stays tiny.
+TEST(ConformanceTables, NameRegisteredTypesAndExcludeLittle) {
+  for (const auto& [type, yaml] : kFixtures) {
+    EXPECT_TRUE(Registry::instance().find(type) != nullptr) << "stale fixture: " << type;
+    EXPECT_EQ(kExcluded.count(type), 0u) << type << " has a fixture and an exclusion";
+  }
+  for (const auto& [type, yaml] : kCompanions) {
+    // References to the context, or inline objects of a registered type.
+    const size_t at = yaml.find("type: ");
+    if (at == std::string::npos) continue;
+    const std::string name = yaml.substr(at + 6, yaml.find_first_of(",}", at) - at - 6);
+    EXPECT_TRUE(Registry::instance().find(name) != nullptr) << "stale companion: " << name;
+  }
+  EXPECT_LE(kExcluded.size(), 4u) << "keep the exclusion table tiny";
+}
+
+}  // namespace
+}  // namespace grl::testing
