@@ -240,15 +240,21 @@ int main(int argc, char** argv) {
   grl::set_progress_listener([&display](const grl::Progress& p) { display(p); });
   int status = 0;
   grl::Vector curve;
+  // Errors while running (a diverging value, a failing write, a bad save file) name the
+  // configuration files they happened with, as load-time errors do.
+  std::vector<std::string> files;
+  for (const std::string& input : inputs)
+    if (access(input.c_str(), F_OK) == 0) files.push_back(input);
+  const std::string where = files.empty() ? "" : grl::text::join(files, " + ") + ": ";
   try {
     curve = experiment->run();
   } catch (const grl::ConfigError& e) {
     display.finish();
-    std::cerr << "grld: error: " << e.what() << std::endl;
+    std::cerr << "grld: error: " << (e.location().known() ? "" : where) << e.what() << std::endl;
     status = 1;
   } catch (const std::exception& e) {
     display.finish();
-    std::cerr << "grld: error: " << e.what() << std::endl;
+    std::cerr << "grld: error: " << where << e.what() << std::endl;
     status = 2;
   }
   display.finish();

@@ -68,8 +68,9 @@ void expect_failure(int status, const std::string& output, const std::string& di
   const std::vector<std::string> lines = lines_of(output);
   ASSERT_EQ(lines.size(), 1u) << output;
   EXPECT_EQ(lines[0].rfind("grld: error: ", 0), 0u) << output;
-  for (const std::string& part : parts)
+  for (const std::string& part : parts) {
     EXPECT_TRUE(contains(lines[0], part)) << "'" << part << "' missing in: " << output;
+  }
   EXPECT_EQ(partial_files(dir), std::vector<std::string>()) << "partial files left behind";
 }
 
@@ -93,7 +94,7 @@ TEST(BadInput, NotANumberIsOutOfEveryRange) {
   const std::string dir = temp_dir("bad_nan_param");
   std::string out;
   expect_failure(grld_in(dir, quoted(reference()) + " experiment/agent/predictor/alpha=.nan", &out),
-                 out, dir, {"command line", "experiment/agent/predictor/alpha: ", "found nan"}, 1);
+                 out, dir, {"command line", "experiment/agent/predictor/alpha: ", "found '.nan'"}, 1);
   expect_failure(
       grld_in(dir, quoted(reference()) + " experiment/environment/model/control_step=.nan", &out),
       out, dir, {"experiment/environment/model/control_step: "}, 1);
@@ -129,17 +130,22 @@ TEST(BadInput, UnwritableOutputDirectory) {
 }
 
 TEST(BadInput, DiskFullLeavesNoPartialFile) {
-  const std::string dir = temp_dir("bad_disk_full");
-  std::string out;
-  // A file size limit of one 512-byte block makes the output write fail as on a full disk
-  // (EFBIG instead of ENOSPC; SIGXFSZ is ignored so that the write returns the error).
-  const int status = grld_in(dir,
-                             quoted(reference()) +
-                                 " experiment/trials=200 experiment/test_interval=0 experiment/output=" +
-                                 quoted(dir + "/out"),
-                             &out, "trap '' XFSZ; ulimit -f 1; ");
-  expect_failure(status, out, dir, {dir + "/out"});
-  EXPECT_FALSE(fs::exists(dir + "/out-0.txt")) << "an incomplete output file was left";
+  // A file size limit makes writes fail as on a full disk (EFBIG instead of ENOSPC; SIGXFSZ is
+  // ignored so that the write returns the error). One block: the configuration written at the
+  // start fails; four blocks: the configuration fits, the episode log fails after some lines.
+  for (const auto& [blocks, failing] : {std::pair<int, std::string>{1, "/out.yaml"},
+                                        std::pair<int, std::string>{4, "/out-0.txt"}}) {
+    const std::string dir = temp_dir("bad_disk_full_" + std::to_string(blocks));
+    std::string out;
+    const int status = grld_in(
+        dir,
+        quoted(reference()) +
+            " experiment/trials=200 experiment/test_interval=0 experiment/output=" +
+            quoted(dir + "/out"),
+        &out, "trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; ");
+    expect_failure(status, out, dir, {reference() + ": ", dir + failing});
+    EXPECT_FALSE(fs::exists(dir + "/out-0.txt")) << "an incomplete output file was left";
+  }
 }
 
 TEST(BadInput, DivergingLearnedValueIsReportedWithThePath) {
@@ -153,13 +159,14 @@ TEST(BadInput, DivergingLearnedValueIsReportedWithThePath) {
                   " experiment/agent/policy/representation/init_max=[1e308] experiment/output=" +
                   quoted(dir + "/out"),
               &out);
-  expect_failure(status, out, dir, {"experiment/agent/policy/representation: ", "finite"});
+  expect_failure(status, out, dir,
+                 {reference() + ": ", "experiment/agent/policy/representation: ", "finite"});
   EXPECT_FALSE(fs::exists(dir + "/out-0.txt")) << "an incomplete output file was left";
 }
 
 TEST(BadInput, EnvironmentReturningNaNIsReportedWithThePathAndStep) {
   const std::string dir = temp_dir("bad_env_nan");
-  // The regulator's state cost has a NaN weight: every reward is NaN.
+  // A start velocity at the end of the double range: the first reward is -inf + inf = NaN.
   const std::string file = write(dir + "/nan_env.yaml", R"(experiment:
   type: experiment/online_learning
   trials: 3
@@ -167,14 +174,14 @@ TEST(BadInput, EnvironmentReturningNaNIsReportedWithThePathAndStep) {
   environment:
     type: environment/modeled
     model: {type: model/dynamical, dynamics: {type: dynamics/pendulum}}
-    task: {type: task/pendulum/regulator, q: [.nan, 1]}
+    task: {type: task/pendulum/regulator, start: [0, 1e308], stddev: [0, 0]}
   agent:
     type: agent/fixed
     policy: {type: mapping/policy/random}
 )");
   std::string out;
   expect_failure(grld_in(dir, quoted(file), &out), out, dir,
-                 {"experiment/environment: ", "reward is not finite at step 1"});
+                 {file + ": ", "experiment/environment: ", "reward is not finite at step 1"});
   EXPECT_FALSE(fs::exists(dir + "/out-0.txt")) << "an incomplete output file was left";
 }
 

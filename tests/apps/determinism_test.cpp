@@ -27,7 +27,8 @@ std::string short_run(const std::string& file) {
   const std::string text = read_file(file);
   if (text.find("experiment/batch_learning") != std::string::npos)
     return "experiment/batches=2 experiment/batch_size=200 experiment/output=out";
-  std::string args = "experiment/output=out";
+  // Episodes of 0.45 s (15 steps) keep the planners (mcts, uct) short.
+  std::string args = "experiment/output=out experiment/environment/task/timeout=0.45";
   if (text.find("\n  trials: 1\n") == std::string::npos) args += " experiment/trials=3";
   if (text.find("\n  test_interval: 10\n") != std::string::npos) args += " experiment/test_interval=1";
   return args;

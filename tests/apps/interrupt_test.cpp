@@ -100,12 +100,12 @@ TEST(Interrupt, KilledRunResumesFromItsLastSave) {
   // holds whole lines up to the last finished episode, plus at most one line being written).
   const auto rows = rows_of(part);
   ASSERT_GE(rows.size(), 5u);
-  // The last complete save: the highest trial index with a save file and no temporary file.
+  // The last save: the highest trial index with a save file (saves are renamed into place when
+  // complete, so a kill during a save leaves only a temporary file, never a short save file).
   int64_t last = -1;
   const std::regex saved("out-run0-trial([0-9]+)-_experiment_agent_policy_representation\\.dat");
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    EXPECT_FALSE(contains(name, ".tmp.") && fs::exists(dir + "/out-0.txt")) << name;
     std::smatch m;
     if (std::regex_match(name, m, saved)) last = std::max<int64_t>(last, std::stoll(m[1]));
   }

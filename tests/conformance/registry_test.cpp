@@ -16,6 +16,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <fstream>
 #include <sstream>
 
 #include "grl/agents/agent.h"
@@ -26,6 +27,7 @@
 #include "grl/projectors/projection.h"
 #include "grl/projectors/projector.h"
 #include "grl/representations/representation.h"
+#include "support/test_util.h"
 
 namespace grl::testing {
 namespace {
@@ -35,7 +37,15 @@ namespace {
 const std::map<std::string, std::string> kExcluded = {
     // A ROS node: needs a ROS master (roscore). tests/addons/ros/ drives it with one.
     {"communicator/ros", "tests/addons/ros (needs roscore)"},
+    // Connects to an environment served by another grld at configure time.
+    // RpcEnvironment.* in tests/addons/rpc_test.cpp starts that server.
+    {"environment/rpc", "tests/addons/rpc_test.cpp (needs a grld server process)"},
 };
+
+// Types that are built, dumped, rebuilt and reset here, but whose steps wait for messages from a
+// peer process; ZeroMq* in tests/addons/zeromq_test.cpp runs them against one.
+const std::set<std::string> kBuildOnly = {"agent/communicator", "environment/communicator",
+                                          "representation/communicator"};
 
 // Shared objects that companions refer to: the pendulum swing-up, a discretizer of its action,
 // tile-coding projectors of observations (2-D) and observation-action pairs (3-D), linear
@@ -56,6 +66,8 @@ q:
   projector: pp
   representation: rq
   sampler: {type: sampler/greedy}
+om: {type: observation_model/fixed, model: env/model, task: env/task}
+sf: {type: mapping/policy/parameterized/state_feedback, operating_state: [0, 0], operating_action: [0], gains: [0, 0]}
 )";
 
 // Companions by requested type string (longest prefix of "base.role" wins).
@@ -79,14 +91,135 @@ const std::vector<std::pair<std::string, std::string>> kCompanions = {
     {"mapping/policy/parameterized",
      "{type: mapping/policy/parameterized/action, projector: po, representation: ra}"},
     {"agent", "{type: agent/fixed, policy: q}"},
-    {"predictor", "{type: predictor/sarsa, projector: pp, representation: rq}"},
+    {"predictor", "{type: predictor/sarsa, projector: pp, representation: rq, trace: {type: "
+                  "trace/enumerated/replacing}}"},
+    {"communicator", "{type: communicator/zeromq/request_reply, role: ZMQ_REP, addr: "
+                     "'tcp://127.0.0.1:5593', timeout: 1}"},
     {"signal/vector", "{type: signal/vector}"},
     {"random_generator", "{type: random_generator/uniform}"},
+    {"observation_model", "om"},
+    {"mapping/puddle", "{type: mapping/puddle}"},
+    {"agent/sub", "{type: agent/sub/voluntary, agent: {type: agent/fixed, policy: q}}"},
+    {"optimizer", "{type: optimizer/cma, policy: {type: mapping/policy/parameterized/action, "
+                  "projector: po, representation: ra}}"},
+    {"solver", "{type: solver/lqr, operating_state: [0, 0], operating_action: [0], model: om, "
+               "policy: sf}"},
+    {"mapping/policy/parameterized/state_feedback", "sf"},
+    {"sandbox_model", "{type: sandbox_model/compass_walker}"},
+    {"predictor/full", "{type: predictor/full/qi, model: om, discretizer: disc, projector: pp, "
+                       "representation: rq}"},
+    {"experiment", "{type: experiment/online_learning, trials: 1, environment: env, agent: "
+                   "{type: agent/fixed, policy: q}}"},
 };
+
+// Optional parameters that are filled anyway, because the defaults of other parameters need them
+// (a predictor's default lambda needs a trace).
+const std::set<std::string> kFillOptional = {"trace"};
 
 // Hand-written configurations of `obj` for types whose companions must fit together in a way the
 // generic companions do not (written after the context).
+// `@DIR@` is replaced by a scratch directory holding `timeline.csv` (time, value).
 const std::map<std::string, std::string> kFixtures = {
+    {"discretizer/peaked", "obj: {type: discretizer/peaked, steps: [5], peaking: [2]}\n"},
+    {"discretizer/uniform", "obj: {type: discretizer/uniform, steps: [5]}\n"},
+    {"dynamics/mountain", "obj: {type: dynamics/mountain, map: {type: mapping/puddle}}\n"},
+    {"environment/sandbox", R"(obj:
+  type: environment/sandbox
+  model: {type: sandbox_model/compass_walker}
+  task: {type: task/compass_walker/walk}
+)"},
+    {"exporter/csv", "obj: {type: exporter/csv, file: @DIR@/export}\n"},
+    {"importer/csv", "obj: {type: importer/csv, file: @DIR@/timeline}\n"},
+    {"mapping/timeline", "obj: {type: mapping/timeline, importer: {type: importer/csv, file: "
+                         "@DIR@/timeline}}\n"},
+    {"mapping/policy/feed_forward", "obj: {type: mapping/policy/feed_forward, controls: {type: "
+                                    "mapping/timeline, importer: {type: importer/csv, file: "
+                                    "@DIR@/timeline}}}\n"},
+    {"mapping/policy/parameterized/pid",
+     "obj: {type: mapping/policy/parameterized/pid, setpoint: [0, 0], p: [1, 0.1]}\n"},
+    {"mapping/policy/parameterized/pidt",
+     "obj: {type: mapping/policy/parameterized/pidt, inputs: 2, p: [1, 0.1], trajectory: {type: "
+     "mapping/timeline, importer: {type: importer/csv, file: @DIR@/timeline2}}}\n"},
+    {"mapping/policy/parameterized/state_feedback",
+     "obj: {type: mapping/policy/parameterized/state_feedback, operating_state: [0, 0], "
+     "operating_action: [0], gains: [1, 0.1]}\n"},
+    {"mapping/policy/value/q/bounded",
+     "obj: {type: mapping/policy/value/q/bounded, bound: [1], discretizer: disc, projector: pp, "
+     "representation: rq, sampler: {type: sampler/greedy}}\n"},
+    {"model/puddle", "obj: {type: model/puddle, map: {type: mapping/puddle}}\n"},
+    {"task/puddle/regulator", "obj: {type: task/puddle/regulator, map: {type: mapping/puddle}}\n"},
+    // The transition model predicts next state, reward and terminal: |S| + 2 = 4 outputs.
+    {"observation_model/approximated", R"(rt: {type: representation/parameterized/linear, memory: 4096, outputs: 4}
+obj: {type: observation_model/approximated, projector: pp, representation: rt}
+)"},
+    {"observation_model/fixed_reward", R"(rt: {type: representation/parameterized/linear, memory: 4096, outputs: 4}
+obj: {type: observation_model/fixed_reward, projector: pp, representation: rt, task: env/task}
+)"},
+    {"predictor/model", R"(rt: {type: representation/parameterized/linear, memory: 4096, outputs: 4}
+obj: {type: predictor/model, projector: pp, representation: rt}
+)"},
+    {"predictor/ggq", R"(r2: {type: representation/parameterized/linear, memory: 4096, outputs: 2}
+obj: {type: predictor/ggq, projector: pp, representation: r2, policy: q}
+)"},
+    {"agent/master/sequential", R"(p2: {type: projector/tile_coding, tilings: 4, memory: 4096, resolution: [0.5, 5, 3, 3]}
+obj:
+  type: agent/master/sequential
+  agent1: {type: agent/fixed, policy: q}
+  agent2:
+    type: agent/fixed
+    policy: {type: mapping/policy/value/q, discretizer: disc, projector: p2, representation: rq, sampler: {type: sampler/greedy}}
+)"},
+    {"agent/master/sequential/additive", R"(p2: {type: projector/tile_coding, tilings: 4, memory: 4096, resolution: [0.5, 5, 3, 3]}
+obj:
+  type: agent/master/sequential/additive
+  agent1: {type: agent/fixed, policy: q}
+  agent2:
+    type: agent/fixed
+    policy: {type: mapping/policy/value/q, discretizer: disc, projector: p2, representation: rq, sampler: {type: sampler/greedy}}
+)"},
+    {"projector/grid/index", R"(od: {type: discretizer/uniform, min: env/task/observation_min, max: env/task/observation_max, steps: [5, 5]}
+obj: {type: projector/grid/index, discretizer: od}
+)"},
+    {"projector/grid/position", R"(od: {type: discretizer/uniform, min: env/task/observation_min, max: env/task/observation_max, steps: [5, 5]}
+obj: {type: projector/grid/position, discretizer: od}
+)"},
+    {"projector/monomial", "obj: {type: projector/monomial, operating_input: [0, 0], degree: 2}\n"},
+    {"projector/pre/peaked", "obj: {type: projector/pre/peaked, peaking: [2, 2], projector: po}\n"},
+    {"projector/pre/scaling", "obj: {type: projector/pre/scaling, scaling: [1, 0.5], projector: po}\n"},
+    {"projector/rbf", "obj: {type: projector/rbf, steps: [5, 5]}\n"},
+    {"projector/rbf/gauss", "obj: {type: projector/rbf/gauss, steps: [5, 5]}\n"},
+    {"projector/tile_coding", "obj: {type: projector/tile_coding, resolution: [0.5, 5], memory: 4096}\n"},
+    {"projector/split", R"(sd: {type: discretizer/uniform, min: [-3], max: [3], steps: [3]}
+obj: {type: projector/split, index: [0, 1], discretizer: sd, projector: {type: projector/tile_coding, tilings: 4, memory: 1024, resolution: [0.5]}}
+)"},
+    {"representation/llr", R"(xp: {type: projector/sample/ann, inputs: 2}
+obj: {type: representation/llr, projector: xp}
+)"},
+    {"representation/parameterized/ann", R"(obj: {type: representation/parameterized/ann, inputs: 2}
+xp: {type: projector/identity}
+)"},
+    {"sampler/pada", "obj: {type: sampler/pada, discretizer: disc, delta: [1]}\n"},
+    {"sampler/epsilon_pada", "obj: {type: sampler/epsilon_pada, discretizer: disc, delta: [1]}\n"},
+    {"sampler/pada_ornstein_ohlenbeck",
+     "obj: {type: sampler/pada_ornstein_ohlenbeck, discretizer: disc, pada: {type: sampler/pada, "
+     "discretizer: disc, delta: [1]}}\n"},
+    {"solver/lqr", "obj: {type: solver/lqr, operating_state: [0, 0], operating_action: [0], model: "
+                   "om, policy: sf}\n"},
+    {"solver/vi", R"(od: {type: discretizer/uniform, min: env/task/observation_min, max: env/task/observation_max, steps: [5, 5]}
+obj:
+  type: solver/vi
+  discretizer: od
+  predictor: {type: predictor/full/vi, model: om, discretizer: disc, projector: po, representation: rv}
+)"},
+    {"solver/ilqg", R"(obj:
+  type: solver/ilqg
+  horizon: 5
+  iterations: 2
+  model: om
+  policy: {type: mapping/policy/sample_feedback}
+)"},
+    {"agent/sub/filtering", "obj: {type: agent/sub/filtering, agent: {type: agent/sub/voluntary, "
+                            "agent: {type: agent/fixed, policy: q}}}\n"},
 };
 
 // The object under test is always at `obj`.
@@ -105,6 +238,17 @@ std::string companion_for(const ParamSpec& ps) {
   return found;
 }
 
+// A directory with the CSV files the importer fixtures read: rows of time and value(s).
+const std::string& scratch_dir() {
+  static const std::string dir = [] {
+    const std::string d = temp_dir("conformance");
+    std::ofstream(d + "/timeline.csv") << "0, 0.5\n0.5, -0.5\n1, 0\n";
+    std::ofstream(d + "/timeline2.csv") << "0, 0, 0\n0.5, 0.1, 0\n1, 0, 0\n";
+    return d;
+  }();
+  return dir;
+}
+
 struct Case {
   std::string type;
   std::string yaml;
@@ -116,12 +260,15 @@ Case make_case(const TypeInfo& info) {
   auto fixture = kFixtures.find(info.name);
   if (fixture != kFixtures.end()) {
     c.yaml = std::string(kContext) + fixture->second;
+    for (size_t at; (at = c.yaml.find("@DIR@")) != std::string::npos;)
+      c.yaml.replace(at, 5, scratch_dir());
     return c;
   }
   std::ostringstream os;
   os << kContext << "obj:\n  type: " << info.name << "\n";
   for (const ParamSpec& ps : info.request()) {
-    if (ps.provided() || ps.optional) continue;
+    if (ps.provided()) continue;
+    if (ps.optional && !(ps.is_object() && kFillOptional.count(ps.base))) continue;
     if (ps.is_object()) {
       const std::string companion = companion_for(ps);
       if (companion.empty()) {
@@ -161,7 +308,7 @@ void reset_all(ConfigTree* tree) {
 
 // The action dimension of an environment: its task's provided action_dims, wherever it sits.
 Vector zero_action(const ConfigTree& tree, const std::string& env) {
-  for (const std::string& sub : {"/task", "/environment/task", "/environment/environment/task",
+  for (const char* sub : {"/task", "/environment/task", "/environment/environment/task",
                                  "/environment/task/task", "/model/task", "/sandbox/task"}) {
     if (const Value* v = tree.value(env + sub + "/action_dims")) {
       if (auto* n = std::get_if<int64_t>(v)) return Vector::Zero(*n);
@@ -241,7 +388,9 @@ void exercise(ConfigTree* tree, Configurable* obj, std::vector<double>* trace) {
     }
     for (int64_t i : p.indices) {
       ASSERT_GE(i, 0);
-      if (memory > 0) ASSERT_LT(static_cast<size_t>(i), memory);
+      if (memory > 0) {
+        ASSERT_LT(static_cast<size_t>(i), memory);
+      }
       trace->push_back(static_cast<double>(i));
     }
     for (double w : p.weights) {
@@ -287,29 +436,36 @@ TEST_P(Conformance, BuildsDumpsIdenticallyResetsAndRunsFinite) {
   ASSERT_TRUE(c.problem.empty()) << c.problem;
   SCOPED_TRACE(c.yaml);
 
-  ConfigTree tree;
-  tree.load_string(c.yaml, "conformance.yaml");
-  ASSERT_NO_THROW(tree.instantiate());
-  Configurable* obj = tree.find("obj");
-  ASSERT_NE(obj, nullptr);
-  EXPECT_EQ(obj->type_name(), info.name);
+  std::string dumped;
+  {
+    ConfigTree tree;
+    tree.load_string(c.yaml, "conformance.yaml");
+    ASSERT_NO_THROW(tree.instantiate());
+    Configurable* obj = tree.find("obj");
+    ASSERT_NE(obj, nullptr);
+    EXPECT_EQ(obj->type_name(), info.name);
+    dumped = tree.dump();
 
-  // Write back and rebuild: the same objects, the same dump.
-  const std::string dumped = tree.dump();
+    // reset, then a few steps twice, each after a reset: finite and identical.
+    std::vector<double> first, second;
+    ASSERT_NO_THROW(reset_all(&tree));
+    if (kBuildOnly.count(info.name) == 0) {
+      ASSERT_NO_FATAL_FAILURE(exercise(&tree, obj, &first));
+    }
+    ASSERT_NO_THROW(reset_all(&tree));
+    if (kBuildOnly.count(info.name) == 0) {
+      ASSERT_NO_FATAL_FAILURE(exercise(&tree, obj, &second));
+    }
+    EXPECT_EQ(first, second) << "the steps after a reset differ from the first ones";
+  }
+  // Written back and rebuilt (after the first tree is gone, so that resources such as sockets are
+  // free again): the same objects, the same dump.
   ConfigTree again;
   again.load_string(dumped, "dumped.yaml");
   ASSERT_NO_THROW(again.instantiate()) << dumped;
   EXPECT_EQ(again.dump(), dumped);
   ASSERT_NE(again.find("obj"), nullptr);
   EXPECT_EQ(again.find("obj")->type_name(), info.name);
-
-  // reset, then a few steps twice, each after a reset: finite and identical.
-  std::vector<double> first, second;
-  ASSERT_NO_THROW(reset_all(&tree));
-  ASSERT_NO_FATAL_FAILURE(exercise(&tree, obj, &first));
-  ASSERT_NO_THROW(reset_all(&tree));
-  ASSERT_NO_FATAL_FAILURE(exercise(&tree, obj, &second));
-  EXPECT_EQ(first, second) << "the steps after a reset differ from the first ones";
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, Conformance, ::testing::ValuesIn(conformance_types()),
@@ -334,7 +490,7 @@ TEST(ConformanceTables, NameRegisteredTypesAndExcludeLittle) {
     const std::string name = yaml.substr(at + 6, yaml.find_first_of(",}", at) - at - 6);
     EXPECT_TRUE(Registry::instance().find(name) != nullptr) << "stale companion: " << name;
   }
-  EXPECT_LE(kExcluded.size(), 4u) << "keep the exclusion table tiny";
+  EXPECT_LE(kExcluded.size() + kBuildOnly.size(), 6u) << "keep the exclusion tables tiny";
 }
 
 }  // namespace
