@@ -34,15 +34,7 @@ class OdeEnvironment : public Environment {
       log::info(path(), "visualize is accepted and ignored: environment/ode runs headless");
     const std::string file = find_scene(config.get<std::string>("xml"));
     scene_ = ode::load_scene(file);
-    const ode::XmlNode& ode_section = scene_.section("ode");
-    try {
-      sim_ = std::make_unique<ode::Simulator>(ode_section, &rng());
-    } catch (const ConfigError&) {
-      throw;
-    } catch (const Error& e) {
-      throw ConfigError(e.what(), path(), ode_section.location());
-    }
-    read_policy(scene_.section("policy"));
+    build_simulation();
     Vector omin(statevars_.size()), omax(statevars_.size());
     for (size_t i = 0; i < statevars_.size(); ++i) {
       omin[static_cast<Eigen::Index>(i)] = statevars_[i].min;
@@ -61,6 +53,13 @@ class OdeEnvironment : public Environment {
     config.set("action_max", amax);
     config.set("reward_min", reward_min_);
     config.set("reward_max", reward_max_);
+  }
+
+  // A new run starts from a freshly built simulation: the ODE world carries state from one
+  // episode into the next (the first start after building differs in the last bits from later
+  // ones), so without this, run 2 of an experiment would not equal run 2 alone.
+  void reconfigure(const Configuration& config) override {
+    if (config.get<std::string>("action", "") == "reset") build_simulation();
   }
 
   void start(int test, Observation* obs) override {
@@ -136,6 +135,24 @@ class OdeEnvironment : public Environment {
     throw ConfigError("scene file '" + name + "' not found (looked in the working directory and " +
                           GRL_ODE_SCENE_DIR + ")",
                       path());
+  }
+
+  void build_simulation() {
+    const ode::XmlNode& ode_section = scene_.section("ode");
+    // The expressions point into the simulation they were compiled against.
+    statevars_.clear();
+    actionvars_.clear();
+    reward_ = ode::Expression();
+    termination_ = ode::Expression();
+    sim_.reset();
+    try {
+      sim_ = std::make_unique<ode::Simulator>(ode_section, &rng());
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const Error& e) {
+      throw ConfigError(e.what(), path(), ode_section.location());
+    }
+    read_policy(scene_.section("policy"));
   }
 
   void read_policy(const ode::XmlNode& policy) {

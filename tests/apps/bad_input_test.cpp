@@ -64,7 +64,9 @@ std::vector<std::string> partial_files(const std::string& dir) {
 void expect_failure(int status, const std::string& output, const std::string& dir,
                     std::initializer_list<std::string> parts, int expected_status = -1) {
   EXPECT_NE(status, 0) << output;
-  if (expected_status >= 0) EXPECT_EQ(status, expected_status) << output;
+  if (expected_status >= 0) {
+    EXPECT_EQ(status, expected_status) << output;
+  }
   const std::vector<std::string> lines = lines_of(output);
   ASSERT_EQ(lines.size(), 1u) << output;
   EXPECT_EQ(lines[0].rfind("grld: error: ", 0), 0u) << output;

@@ -1,6 +1,7 @@
 // communicator/zeromq/pub_sub and communicator/zeromq/request_reply (manual C.1, C.2; config
 // facts 5.3). A message is one ZeroMQ message holding native doubles, nothing else.
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <sstream>
@@ -71,7 +72,17 @@ void open(zmq::socket_t& socket, const std::string& address, bool bind, const st
   if (address.empty()) throw ConfigError("'" + param + "' needs an address such as tcp://localhost:5555", path);
   try {
     if (bind) {
-      socket.bind(address);
+      // A socket of this process that was closed just before (an object rebuilt from the same
+      // configuration) releases its address asynchronously, in the I/O thread: wait for it.
+      for (int attempt = 0;; ++attempt) {
+        try {
+          socket.bind(address);
+          break;
+        } catch (const zmq::error_t& e) {
+          if (e.num() != EADDRINUSE || attempt >= 40) throw;
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+      }
     } else {
       socket.connect(address);
     }
