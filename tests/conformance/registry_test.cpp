@@ -88,8 +88,6 @@ const std::vector<std::pair<std::string, std::string>> kCompanions = {
     {"mapping", "q"},
     {"mapping/policy", "q"},
     {"mapping/policy/value", "q"},
-    {"mapping/policy/parameterized",
-     "{type: mapping/policy/parameterized/action, projector: po, representation: ra}"},
     {"agent", "{type: agent/fixed, policy: q}"},
     {"predictor", "{type: predictor/sarsa, projector: pp, representation: rq, trace: {type: "
                   "trace/enumerated/replacing}}"},
@@ -100,8 +98,9 @@ const std::vector<std::pair<std::string, std::string>> kCompanions = {
     {"observation_model", "om"},
     {"mapping/puddle", "{type: mapping/puddle}"},
     {"agent/sub", "{type: agent/sub/voluntary, agent: {type: agent/fixed, policy: q}}"},
-    {"optimizer", "{type: optimizer/cma, policy: {type: mapping/policy/parameterized/action, "
-                  "projector: po, representation: ra}}"},
+    // Two parameters: CMA-ES over a 4096-weight linear policy would spend seconds per step.
+    {"optimizer", "{type: optimizer/cma, policy: sf}"},
+    {"mapping/policy/parameterized", "sf"},
     {"solver", "{type: solver/lqr, operating_state: [0, 0], operating_action: [0], model: om, "
                "policy: sf}"},
     {"mapping/policy/parameterized/state_feedback", "sf"},
@@ -198,6 +197,11 @@ obj: {type: representation/llr, projector: xp}
     {"representation/parameterized/ann", R"(obj: {type: representation/parameterized/ann, inputs: 2}
 xp: {type: projector/identity}
 )"},
+    // A fixed number of search iterations: the default time budget is not reproducible.
+    {"mapping/policy/mcts",
+     "obj: {type: mapping/policy/mcts, model: om, discretizer: disc, horizon: 10, iterations: 20}\n"},
+    {"mapping/policy/uct",
+     "obj: {type: mapping/policy/uct, model: om, discretizer: disc, horizon: 10, iterations: 20}\n"},
     {"sampler/pada", "obj: {type: sampler/pada, discretizer: disc, delta: [1]}\n"},
     {"sampler/epsilon_pada", "obj: {type: sampler/epsilon_pada, discretizer: disc, delta: [1]}\n"},
     {"sampler/pada_ornstein_ohlenbeck",
