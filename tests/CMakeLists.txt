@@ -17,3 +17,12 @@ gtest_discover_tests(grl_tests
 
 # grlc's JSON API (apps/grlc), tested without a browser in tests/apps/grlc_api_test.cpp.
 target_link_libraries(grl_tests PRIVATE grlc_api)
+# Release vs Debug determinism (scripts/determinism, docs/reliability.md): enabled only when the
+# bin directory of a second build is given, e.g.
+#   cmake --preset release -DGRL_COMPARE_BIN_DIR=$PWD/build/dev/bin
+set(GRL_COMPARE_BIN_DIR "" CACHE PATH "bin directory of another build to compare outputs with")
+if(GRL_COMPARE_BIN_DIR)
+  add_test(NAME determinism_between_builds
+    COMMAND ${CMAKE_SOURCE_DIR}/scripts/determinism $<TARGET_FILE_DIR:grld> ${GRL_COMPARE_BIN_DIR})
+  set_tests_properties(determinism_between_builds PROPERTIES TIMEOUT 1800)
+endif()
