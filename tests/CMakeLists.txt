@@ -1,16 +1,60 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable: every tests/**/*_test.cpp (tests mirror src/).
+# Two test executables: grl_tests, every tests/**/*_test.cpp (tests mirror src/) except the
+# end-to-end learning results in tests/learning/, which are grl_learning_tests (ctest label
+# `learning`, the others carry `unit`), so that slow builds (sanitizers) can leave them out.
 file(GLOB_RECURSE GRL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(grl_tests ${GRL_TEST_SOURCES} support/test_util.cpp support/alloc_counter.cpp)
-target_include_directories(grl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(grl_tests PRIVATE grl GTest::gtest_main GTest::gmock)
-target_compile_definitions(grl_tests PRIVATE
-  GRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  GRL_BIN_DIR="$<TARGET_FILE_DIR:grld>")
-add_dependencies(grl_tests grld grlq)
-gtest_discover_tests(grl_tests
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  DISCOVERY_TIMEOUT 120
-  PROPERTIES TIMEOUT 900)
+file(GLOB_RECURSE GRL_LEARNING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learning/*_test.cpp)
+list(REMOVE_ITEM GRL_TEST_SOURCES ${GRL_LEARNING_TEST_SOURCES})
+foreach(exe grl_tests grl_learning_tests)
+  if(exe STREQUAL grl_tests)
+    add_executable(${exe} ${GRL_TEST_SOURCES} support/test_util.cpp support/alloc_counter.cpp)
+    set(label unit)
+  else()
+    add_executable(${exe} ${GRL_LEARNING_TEST_SOURCES} support/test_util.cpp support/alloc_counter.cpp)
+    set(label learning)
+  endif()
+  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${exe} PRIVATE grl GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${exe} PRIVATE
+    GRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    GRL_BIN_DIR="$<TARGET_FILE_DIR:grld>")
+  add_dependencies(${exe} grld grlq)
+  gtest_discover_tests(${exe}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 900 LABELS ${label})
+endforeach()
+
+# ThreadSanitizer run (tsan preset; docs/reliability.md): the threaded code - experiment/multi and
+# agent/dyna with planning threads - in a small executable with only the components its tests
+# use (they register themselves, so the sources are compiled in directly), ctest label `threads`.
+if(GRL_SANITIZE MATCHES "thread")
+  set(GRL_THREAD_SOURCES
+    core/component.cpp core/configurable.cpp core/configuration.cpp core/errors.cpp
+    core/expression.cpp core/io.cpp core/log.cpp core/text.cpp core/tree.cpp
+    experiments/online_learning.cpp experiments/multi.cpp experiments/progress.cpp
+    environments/modeled.cpp environments/pendulum.cpp environments/task.cpp
+    agents/dyna.cpp agents/td.cpp
+    policies/policy.cpp policies/q.cpp discretizers/uniform.cpp samplers/greedy.cpp
+    projectors/projection.cpp projectors/tile_coding.cpp projectors/sample_ann.cpp
+    representations/representation.cpp representations/linear.cpp representations/llr.cpp
+    predictors/sarsa.cpp predictors/model.cpp traces/enumerated.cpp
+    observation_models/observation_model.cpp observation_models/approximated.cpp
+    signals/signal.cpp)
+  list(TRANSFORM GRL_THREAD_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/src/)
+  add_executable(grl_thread_tests ${GRL_THREAD_SOURCES}
+    experiments/multi_test.cpp agents/dyna_threads_test.cpp support/test_util.cpp)
+  target_include_directories(grl_thread_tests PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(grl_thread_tests PRIVATE
+    Eigen3::Eigen Threads::Threads yaml-cpp ${CMAKE_DL_LIBS} GTest::gtest_main)
+  target_compile_definitions(grl_thread_tests PRIVATE
+    GRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    GRL_BIN_DIR="$<TARGET_FILE_DIR:grld>")
+  gtest_discover_tests(grl_thread_tests
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 900 LABELS threads)
+endif()
