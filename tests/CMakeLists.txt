@@ -58,3 +58,26 @@ if(GRL_SANITIZE MATCHES "thread")
     DISCOVERY_TIMEOUT 120
     PROPERTIES TIMEOUT 900 LABELS threads)
 endif()
+
+# AddressSanitizer + UBSan run of the configuration language (fuzz preset, clang; CI; see
+# docs/reliability.md): the core and misc tests on the objects of the fuzz harnesses (core and a
+# set of components, fuzz/CMakeLists.txt) plus the components these tests use, ctest label
+# `core-asan`. The test of every type name needs the whole registry and is left out here.
+if(GRL_FUZZ)
+  file(GLOB GRL_CORE_TEST_SOURCES CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/misc/*_test.cpp)
+  list(FILTER GRL_CORE_TEST_SOURCES EXCLUDE REGEX "config_type_names_test")
+  set(GRL_CORE_TEST_EXTRA misc/converter.cpp misc/random_generators.cpp misc/trigger.cpp
+    policies/random.cpp environments/windy.cpp)
+  list(TRANSFORM GRL_CORE_TEST_EXTRA PREPEND ${CMAKE_SOURCE_DIR}/src/)
+  add_executable(grl_core_tests ${GRL_CORE_TEST_SOURCES} ${GRL_CORE_TEST_EXTRA}
+    support/test_util.cpp support/alloc_counter.cpp $<TARGET_OBJECTS:grl_fuzz_objects>)
+  target_include_directories(grl_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(grl_core_tests PRIVATE grl_fuzz_objects GTest::gtest_main GTest::gmock)
+  target_compile_definitions(grl_core_tests PRIVATE
+    GRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRL_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  gtest_discover_tests(grl_core_tests
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 900 LABELS core-asan)
+endif()
