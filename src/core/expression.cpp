@@ -160,8 +160,11 @@ class Parser {
       Numeric b = unary();
       if (!b.scalar || b.v[0] < 0 || b.v[0] != std::floor(b.v[0]))
         throw ConfigError("the replication operator '**' needs a non-negative integer count");
+      // Checked as doubles: converting a count beyond the integer range is undefined, and an
+      // empty vector replicated a huge number of times would loop for ever.
+      if (b.v[0] > 1e7 || b.v[0] * static_cast<double>(a.v.size()) > 1e7)
+        throw ConfigError("replication result is too long");
       const Eigen::Index n = static_cast<Eigen::Index>(b.v[0]);
-      if (n * a.v.size() > 10000000) throw ConfigError("replication result is too long");
       Vector r(a.v.size() * n);
       for (Eigen::Index k = 0; k < n; ++k) r.segment(k * a.v.size(), a.v.size()) = a.v;
       a = Numeric::of(r);
@@ -170,18 +173,28 @@ class Parser {
   }
 
   Numeric unary() {
-    if (peek() == Tok::kMinus) {
-      take();
-      Numeric a = unary();
-      a.v = -a.v;
-      return a;
+    // A loop, not recursion: a long run of signs cannot overflow the stack.
+    bool negate = false;
+    for (Tok k; (k = peek()) == Tok::kMinus || k == Tok::kPlus; take()) {
+      if (k == Tok::kMinus) negate = !negate;
     }
-    if (peek() == Tok::kPlus) {
-      take();
-      return unary();
-    }
-    return primary();
+    Numeric a = primary();
+    if (negate) a.v = -a.v;
+    return a;
   }
+
+  // Bounds the nesting of ( ) and [ ]: the parser is recursive, and a value nested thousands of
+  // levels deep would overflow the stack. Such a value is not an expression.
+  struct Nested {
+    explicit Nested(int* depth) : depth_(depth) {
+      if (*depth_ >= kMaxDepth) throw NotNumeric{"brackets nested more than 64 levels deep"};
+      ++*depth_;
+    }
+    ~Nested() { --*depth_; }
+    static constexpr int kMaxDepth = 64;
+    int* depth_;
+  };
+  int depth_ = 0;
 
   Numeric primary() {
     const Token& tok = take();
@@ -193,11 +206,13 @@ class Parser {
         throw NotNumeric{tok.text};
       }
       case Tok::kLParen: {
+        Nested nested(&depth_);
         Numeric n = concat();
         if (take().kind != Tok::kRParen) throw NotNumeric{"missing ')'"};
         return n;
       }
       case Tok::kLBracket: {
+        Nested nested(&depth_);
         std::vector<double> items;
         if (peek() != Tok::kRBracket) {
           while (true) {

@@ -54,6 +54,32 @@ TEST(Expression, SizeMismatchIsAnError) {
   EXPECT_THROW(eval("[1, 2] * [1, 2, 3]"), ConfigError);
 }
 
+// A count beyond the integer range used to be converted to an integer (undefined behaviour), and
+// an empty vector replicated 1e18 times looped for ever.
+TEST(Expression, HugeReplicationCountsAreErrors) {
+  EXPECT_THROW(eval("[1] ** 1e300"), ConfigError);
+  EXPECT_THROW(eval("[] ** 1000000000000000000"), ConfigError);
+  EXPECT_THROW(eval("[1, 2] ** 6000000"), ConfigError);
+  EXPECT_EQ(eval("[] ** 3").size(), 0);
+  EXPECT_EQ(eval("[1, 2] ** 5000000").size(), 10000000);
+}
+
+// The parser is recursive: deep nesting is refused (not numeric) instead of overflowing the
+// stack, and a long run of signs is read without recursion.
+TEST(Expression, DeepNestingIsNotNumericAndSignsAreIterative) {
+  const auto none = [](const std::string&) { return std::nullopt; };
+  EXPECT_EQ(eval(std::string(64, '(') + "1" + std::string(64, ')')), vec({1}));
+  EXPECT_EQ(eval(std::string(64, '[') + "2" + std::string(64, ']')), vec({2}));
+  ExpressionResult deep = evaluate_expression(std::string(100000, '(') + "1" + std::string(100000, ')'), none);
+  EXPECT_FALSE(deep.numeric());
+  EXPECT_NE(deep.reason.find("nested"), std::string::npos) << deep.reason;
+  EXPECT_FALSE(evaluate_expression(std::string(65, '[') + "1" + std::string(65, ']'), none).numeric());
+  std::string signs;
+  for (int i = 0; i < 100001; ++i) signs += "- ";
+  EXPECT_EQ(eval(signs + "2"), vec({-2}));  // an odd number of minus signs
+  EXPECT_EQ(eval("- + - 3"), vec({3}));
+}
+
 TEST(Expression, TextIsNotNumeric) {
   ExpressionResult r = evaluate_expression("hello world", [](const std::string&) { return std::nullopt; });
   EXPECT_FALSE(r.numeric());
