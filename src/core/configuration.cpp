@@ -288,7 +288,9 @@ int64_t Configuration::get<int64_t>(const std::string& name) const {
     }
     if (auto* s = std::get_if<std::string>(v)) {
       double d;
-      if (text::parse_double(*s, &d) && d == std::floor(d)) return static_cast<int64_t>(d);
+      if (text::parse_double(*s, &d) && std::isfinite(d) && d == std::floor(d) &&
+          std::fabs(d) < 9.0e18)
+        return static_cast<int64_t>(d);
     }
   }
   type_error(name, "an integer");
