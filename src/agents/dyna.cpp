@@ -7,13 +7,18 @@
 // 1000 real episode starts and runs `planning_steps` model steps with `model_agent`
 // (start/step/end), restarting on an absorbing state, a failed (empty) prediction, or after
 // `planning_horizon` steps. With threads = 0 the results are deterministic.
-// threads > 0: that many background threads plan continuously (one model step at a time under a
-// lock shared with the real agent, so learning stays consistent); results then depend on thread
-// timing.
+// threads > 0: planning overlaps the environment's step. start() and step() hand planning_steps
+// model steps to `threads` background threads and return; every call first waits until the steps
+// handed out before are done, and end() waits for its own, so the planning never runs at the same
+// time as the agent's own learning. The experiment sends the message {action: pause} at the end
+// of every episode (also one that ends without an absorbing state), which waits too: no planning
+// runs while anything else - a test agent sharing the representation, a save - uses the shared
+// objects. The threads take one model step at a time under a lock; which thread takes which step
+// depends on timing, so results can differ between runs.
 // The model agent must not share a predictor (trace) with the real agent; sharing the
 // representation is the point. report() adds: average real reward per step, average planning
 // reward per step, planning steps so far.
-#include <atomic>
+#include <condition_variable>
 #include <iomanip>
 #include <mutex>
 #include <thread>
@@ -59,6 +64,10 @@ class DynaAgent : public Agent {
   }
 
   void reconfigure(const Configuration& config) override {
+    if (threads_ > 0 && config.get<std::string>("action", "") == "pause") {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wait_for_planning(&lock);
+    }
     if (config.get<std::string>("action", "") == "reset") {
       stop_threads();
       starts_.clear();
@@ -73,7 +82,10 @@ class DynaAgent : public Agent {
   void start(const Observation& obs, Action* action) override {
     if (threads_ > 0 && workers_.empty()) start_threads();
     std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
-    if (threads_ > 0) lock.lock();
+    if (threads_ > 0) {
+      lock.lock();
+      wait_for_planning(&lock);
+    }
     predictor_->finalize();
     if (model_predictor_) model_predictor_->finalize();
     if (starts_.size() < kStarts) {
@@ -86,12 +98,16 @@ class DynaAgent : public Agent {
     policy_->act(time_, obs, action);
     transition_.prev_obs = obs.v;
     transition_.prev_action = action->v;
+    if (threads_ > 0) release_planning();
   }
 
   void step(double tau, const Observation& obs, double reward, Action* action) override {
     {
       std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
-      if (threads_ > 0) lock.lock();
+      if (threads_ > 0) {
+        lock.lock();
+        wait_for_planning(&lock);
+      }
       time_ += tau;
       policy_->act(time_, obs, action);
       transition_.tau = tau;
@@ -102,6 +118,7 @@ class DynaAgent : public Agent {
       learn(reward);
       transition_.prev_obs.swap(transition_.obs);
       transition_.prev_action = action->v;
+      if (threads_ > 0) release_planning();
     }
     if (threads_ == 0) plan();
   }
@@ -109,12 +126,19 @@ class DynaAgent : public Agent {
   void end(double tau, const Observation& obs, double reward) override {
     {
       std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
-      if (threads_ > 0) lock.lock();
+      if (threads_ > 0) {
+        lock.lock();
+        wait_for_planning(&lock);
+      }
       transition_.tau = tau;
       transition_.reward = reward;
       transition_.obs = obs.v;
       transition_.terminal = true;
       learn(reward);
+      if (threads_ > 0) {
+        release_planning();
+        wait_for_planning(&lock);
+      }
     }
     if (threads_ == 0) plan();
   }
@@ -176,23 +200,47 @@ class DynaAgent : public Agent {
     state_->set(sim_.v);
   }
 
+  // threads > 0, with mutex_ held: hand planning_steps model steps to the threads, or wait until
+  // they are done.
+  void release_planning() {
+    pending_ = planning_steps_;
+    if (pending_ > 0) work_.notify_all();
+  }
+  void wait_for_planning(std::unique_lock<std::mutex>* lock) {
+    idle_.wait(*lock, [this] { return pending_ == 0 || !running_; });
+  }
+
   void start_threads() {
-    running_ = true;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      running_ = true;
+      pending_ = 0;
+    }
     for (int t = 0; t < threads_; ++t) {
       workers_.emplace_back([this] {
-        while (running_) {
-          {
-            std::lock_guard<std::mutex> lock(mutex_);
-            planning_step();
-          }
+        std::unique_lock<std::mutex> lock(mutex_);
+        while (true) {
+          work_.wait(lock, [this] { return !running_ || pending_ > 0; });
+          if (!running_) break;
+          planning_step();
+          if (--pending_ == 0) idle_.notify_all();
+          // Let the real agent and the other threads in between model steps.
+          lock.unlock();
           std::this_thread::yield();
+          lock.lock();
         }
       });
     }
   }
 
   void stop_threads() {
-    running_ = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      running_ = false;
+      pending_ = 0;
+    }
+    work_.notify_all();
+    idle_.notify_all();
     for (std::thread& t : workers_) t.join();
     workers_.clear();
   }
@@ -216,8 +264,10 @@ class DynaAgent : public Agent {
   double real_reward_ = 0, planning_reward_ = 0;
   int64_t real_steps_ = 0, planned_ = 0;
   mutable std::mutex mutex_;
+  std::condition_variable work_, idle_;
   std::vector<std::thread> workers_;
-  std::atomic<bool> running_{false};
+  bool running_ = false;   // guarded by mutex_
+  int64_t pending_ = 0;    // model steps handed to the threads and not yet taken; guarded by mutex_
 };
 
 GRL_REGISTER_TYPE(DynaAgent, "agent/dyna", "Agent that learns from both observed and predicted state transitions");

@@ -108,6 +108,11 @@ class OnlineLearningExperiment : public Experiment {
   }
 
  private:
+  static const Configuration& pause_message() {
+    static const Configuration message{{"action", std::string("pause")}};
+    return message;
+  }
+
   std::vector<double> run_once(int64_t rr) {
     reset(rr);
     AtomicOutputFile out;
@@ -221,6 +226,10 @@ class OnlineLearningExperiment : public Experiment {
         std::this_thread::sleep_until(next_tick);
       }
     }
+    // The episode is over, also when it ended without an absorbing state (no end() call): agents
+    // with background work (agent/dyna with threads) finish it before anything else - a test
+    // agent sharing their objects, a save - runs.
+    agent->walk(pause_message());
   }
 
   void check_finite(const Vector& v, int64_t step, const char* what) const {
