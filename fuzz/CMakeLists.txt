@@ -10,11 +10,11 @@ set(GRL_FUZZ_SOURCES
   core/expression.cpp core/io.cpp core/log.cpp core/text.cpp core/tree.cpp
   misc/csv.cpp signals/signal.cpp
   experiments/online_learning.cpp experiments/multi.cpp experiments/progress.cpp
-  environments/modeled.cpp environments/pendulum.cpp environments/task.cpp
+  environments/modeled.cpp environments/pendulum.cpp environments/task.cpp environments/regulator.cpp
   agents/td.cpp policies/policy.cpp policies/q.cpp discretizers/uniform.cpp samplers/greedy.cpp
   projectors/projection.cpp projectors/tile_coding.cpp
   representations/representation.cpp representations/linear.cpp
-  predictors/sarsa.cpp traces/enumerated.cpp)
+  predictors/sarsa.cpp predictors/logged.cpp traces/enumerated.cpp)
 list(TRANSFORM GRL_FUZZ_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/src/)
 add_library(grl_fuzz_objects OBJECT ${GRL_FUZZ_SOURCES})
 target_include_directories(grl_fuzz_objects PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)

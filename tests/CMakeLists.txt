@@ -35,12 +35,13 @@ if(GRL_SANITIZE MATCHES "thread")
     core/component.cpp core/configurable.cpp core/configuration.cpp core/errors.cpp
     core/expression.cpp core/io.cpp core/log.cpp core/text.cpp core/tree.cpp
     experiments/online_learning.cpp experiments/multi.cpp experiments/progress.cpp
-    environments/modeled.cpp environments/pendulum.cpp environments/task.cpp
+    environments/modeled.cpp environments/pendulum.cpp environments/task.cpp environments/regulator.cpp
     agents/dyna.cpp agents/td.cpp
-    policies/policy.cpp policies/q.cpp discretizers/uniform.cpp samplers/greedy.cpp
+    policies/policy.cpp policies/q.cpp policies/random.cpp discretizers/uniform.cpp
+    samplers/greedy.cpp samplers/ornstein_ohlenbeck.cpp
     projectors/projection.cpp projectors/tile_coding.cpp projectors/sample_ann.cpp
     representations/representation.cpp representations/linear.cpp representations/llr.cpp
-    predictors/sarsa.cpp predictors/model.cpp traces/enumerated.cpp
+    predictors/sarsa.cpp predictors/logged.cpp predictors/model.cpp traces/enumerated.cpp
     observation_models/observation_model.cpp observation_models/approximated.cpp
     signals/signal.cpp)
   list(TRANSFORM GRL_THREAD_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/src/)

@@ -1,5 +1,6 @@
 #include "grl/core/tree.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -145,6 +146,29 @@ std::string file_hint(const std::string& filename) {
   return text::did_you_mean(filename, names);
 }
 
+
+// Receives parser events and only remembers where the second document starts.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  YAML::Mark second_start;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++starts_ == 2) second_start = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  int starts_ = 0;
+};
+
 struct Loader {
   std::vector<std::string> include_stack;
 
@@ -166,13 +190,19 @@ struct Loader {
     YAML::Node root;
     try {
       // yaml-cpp starts a new document after a complete flow collection ("[1, 2] + [3]" is two
-      // documents); anything after the first document would be dropped silently.
-      std::vector<YAML::Node> docs = YAML::LoadAll(yaml);
-      if (docs.size() > 1) {
+      // documents); anything after the first document would be dropped silently. The documents
+      // are counted up to two, not loaded: on some malformed text (a stray ',') yaml-cpp finds
+      // empty documents without end, and YAML::LoadAll never returns.
+      std::istringstream in(yaml);
+      YAML::Parser parser(in);
+      DocumentCounter counter;
+      int docs = 0;
+      while (docs < 2 && parser.HandleNextDocument(counter)) ++docs;
+      if (docs > 1) {
         throw ConfigError("YAML syntax error: expected one document, found more text after it", "",
-                          location_of(docs[1].Mark(), file));
+                          location_of(counter.second_start, file));
       }
-      if (!docs.empty()) root = docs.front();
+      if (docs == 1) root = YAML::Load(yaml);
     } catch (const YAML::ParserException& e) {
       throw ConfigError("YAML syntax error: " + e.msg, "", location_of(e.mark, file));
     } catch (const YAML::Exception& e) {

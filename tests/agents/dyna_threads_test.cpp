@@ -13,17 +13,20 @@
 namespace grl {
 namespace {
 
-std::unique_ptr<ConfigTree> dyna_tree(const std::string& output, int threads) {
+std::unique_ptr<ConfigTree> dyna_tree(const std::string& output, int threads, int runs = 2) {
   ConfigTree::Options options;
   options.seed = 5;
   options.seed_given = true;
   auto tree = std::make_unique<ConfigTree>(options);
   tree->load_file(testing::source_path("cfg/pendulum/dyna_llr.yaml"));
   tree->override_value("experiment/trials", "22");
-  tree->override_value("experiment/runs", "2");
+  tree->override_value("experiment/runs", std::to_string(runs));
   tree->override_value("experiment/output", output);
   tree->override_value("experiment/agent/threads", std::to_string(threads));
-  tree->override_value("experiment/agent/model/projector/samples", "2000");
+  // Small enough for the ThreadSanitizer run: fewer planning steps and stored samples.
+  tree->override_value("experiment/agent/planning_steps", "10");
+  tree->override_value("experiment/agent/planning_horizon", "20");
+  tree->override_value("experiment/agent/model/projector/samples", "1000");
   tree->instantiate();
   return tree;
 }
@@ -65,8 +68,8 @@ TEST(DynaThreads, BackgroundPlanningLearnsFromSimulatedStepsAndStopsCleanly) {
 
 TEST(DynaThreads, SynchronousPlanningIsReproducible) {
   const std::string dir = testing::temp_dir("dyna_sync");
-  dyna_tree(dir + "/a", 0)->get<Experiment>("experiment")->run();
-  dyna_tree(dir + "/b", 0)->get<Experiment>("experiment")->run();
+  dyna_tree(dir + "/a", 0, 1)->get<Experiment>("experiment")->run();
+  dyna_tree(dir + "/b", 0, 1)->get<Experiment>("experiment")->run();
   const std::string a = testing::read_file(dir + "/a-0.txt"), b = testing::read_file(dir + "/b-0.txt");
   ASSERT_FALSE(a.empty());
   // Same seed, no threads: identical rows apart from the wall-time column.

@@ -109,3 +109,18 @@ TEST(ConfigErrors, EmptyTypeIsAnError) {
 
 }  // namespace
 }  // namespace grl::testing
+
+namespace grl::testing {
+namespace {
+
+// Found by fuzzing (grl_fuzz_config): on a stray ',' yaml-cpp reports empty documents without
+// end, so loading all documents never returned. The documents are now counted up to two.
+TEST(ConfigErrors, StrayCommaIsASyntaxErrorNotAHang) {
+  for (const std::string yaml : {" , 1]", ",", "a: 1\n---\nb: 2\n"}) {
+    const std::string e = build_error(yaml);
+    EXPECT_NE(e.find("expected one document"), std::string::npos) << yaml << " -> " << e;
+  }
+}
+
+}  // namespace
+}  // namespace grl::testing
