@@ -54,7 +54,9 @@ if(GRL_SANITIZE MATCHES "thread")
   target_compile_definitions(grl_thread_tests PRIVATE
     GRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     GRL_BIN_DIR="$<TARGET_FILE_DIR:grld>")
+  # Only the threaded tests; multi_test.cpp also has a test of ConfigTree::relocated.
   gtest_discover_tests(grl_thread_tests
+    TEST_FILTER "MultiExperiment.*:DynaThreads.*"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     DISCOVERY_TIMEOUT 120
     PROPERTIES TIMEOUT 900 LABELS threads)
