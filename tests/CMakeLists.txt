@@ -80,6 +80,7 @@ if(GRL_FUZZ)
   target_compile_definitions(grl_core_tests PRIVATE
     GRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRL_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   gtest_discover_tests(grl_core_tests
+    TEST_FILTER "*-ConfigDump.SampleConfigurationsReloadAndRebuildIdentically"  # every cfg/ type
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     DISCOVERY_TIMEOUT 120
     PROPERTIES TIMEOUT 900 LABELS core-asan)

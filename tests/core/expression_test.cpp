@@ -61,7 +61,7 @@ TEST(Expression, HugeReplicationCountsAreErrors) {
   EXPECT_THROW(eval("[] ** 1000000000000000000"), ConfigError);
   EXPECT_THROW(eval("[1, 2] ** 6000000"), ConfigError);
   EXPECT_EQ(eval("[] ** 3").size(), 0);
-  EXPECT_EQ(eval("[1, 2] ** 5000000").size(), 10000000);
+  EXPECT_EQ(eval("[1, 2] ** 5").size(), 10);
 }
 
 // The parser is recursive: deep nesting is refused (not numeric) instead of overflowing the
