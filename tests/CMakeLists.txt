@@ -27,6 +27,9 @@ foreach(exe grl_tests grl_learning_tests)
     PROPERTIES TIMEOUT 900 LABELS ${label})
 endforeach()
 
+# grlc's JSON API (apps/grlc), tested without a browser in tests/apps/grlc_api_test.cpp.
+target_link_libraries(grl_tests PRIVATE grlc_api)
+
 # ThreadSanitizer run (tsan preset; docs/reliability.md): the threaded code - experiment/multi and
 # agent/dyna with planning threads - in a small executable with only the components its tests
 # use (they register themselves, so the sources are compiled in directly), ctest label `threads`.
