@@ -14,3 +14,9 @@ gtest_discover_tests(grl_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 120
   PROPERTIES TIMEOUT 900)
+
+# Sweep runner (apps/grls): its tests use the expansion and statistics directly and run grls.
+if(TARGET grls_lib)
+  target_link_libraries(grl_tests PRIVATE grls_lib)
+  add_dependencies(grl_tests grls)
+endif()
