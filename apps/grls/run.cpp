@@ -123,6 +123,9 @@ std::string run_child(const Sweep& sweep, const Run& run, const RunOptions& opti
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
   std::string why = WIFEXITED(status) ? "grld exited with status " + std::to_string(WEXITSTATUS(status))
                                       : "grld was killed by signal " + std::to_string(WTERMSIG(status));
+  // First line: the reason with grld's own last word (usually its "grld: error: ..." line).
+  const std::string last = tail(err, 1);
+  if (!last.empty()) why += ": " + text::trim(last);
   return why + "\n" + tail(err, 20);
 }
 

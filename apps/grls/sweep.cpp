@@ -37,13 +37,13 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
-                         const std::string& message) const {
+                         const std::string& message, const std::string& hint = "") const {
     SourceLocation loc{file_, 0, 0};
     if (node.IsDefined() && node.Mark().line >= 0) {
       loc.line = node.Mark().line + 1;
       loc.column = node.Mark().column + 1;
     }
-    throw ConfigError(message, key, loc);
+    throw ConfigError(message, key, loc, hint);
   }
 
   std::string kind(const YAML::Node& n) const {
@@ -74,8 +74,8 @@ class Reader {
     if (!n.IsScalar()) fail(n, key, "expected a string, found " + kind(n));
     const std::string s = n.Scalar();
     if (!options.empty() && std::find(options.begin(), options.end(), s) == options.end()) {
-      fail(n, key, "expected one of " + text::join(options, ", ") + ", found '" + s + "'" +
-                       text::did_you_mean(s, options));
+      fail(n, key, "expected one of " + text::join(options, ", ") + ", found '" + s + "'",
+           text::did_you_mean(s, options));
     }
     return s;
   }
@@ -161,8 +161,8 @@ class Reader {
       } else {
         const std::vector<std::string> kinds = {"values", "range",       "linear",  "log",
                                                 "uniform", "log_uniform", "integer", "choice"};
-        fail(spec, key, "expected one of " + text::join(kinds, ", ") + ", found '" + how + "'" +
-                            text::did_you_mean(how, kinds));
+        fail(spec, key, "expected one of " + text::join(kinds, ", ") + ", found '" + how + "'",
+             text::did_you_mean(how, kinds));
       }
     } else {
       p.values.push_back(value(spec));
@@ -250,8 +250,8 @@ Sweep load(const std::string& file, const std::string& results) {
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
-      r.fail(kv.first, k, "unknown key '" + k + "' (expected one of " + text::join(keys, ", ") +
-                              ")" + text::did_you_mean(k, keys));
+      r.fail(kv.first, k, "unknown key '" + k + "' (expected one of " + text::join(keys, ", ") + ")",
+             text::did_you_mean(k, keys));
     }
   }
 

@@ -1,6 +1,7 @@
 // grls, the sweep runner: expansion of sweep files (values, ids, seeds, errors), the statistics of
 // the summary, and whole sweeps run locally, resumed after a kill, with a failing point, on a
 // throwaway single-node Slurm cluster and on OpenMPI - all giving the same summary.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -46,18 +47,18 @@ std::string write(const std::string& dir, const std::string& name, const std::st
 
 // A tiny study of the reference pendulum configuration: 2 x 2 points, 2 runs each, 33 episodes
 // per run (3 of them test episodes), a small tile-coding memory.
-std::string tiny_sweep(const std::string& dir, const std::string& extra = "") {
+std::string tiny_sweep(const std::string& dir, int trials = 33) {
   return write(dir, "tiny.yaml",
                "base: " + source_path("cfg/pendulum/sarsa_tc.yaml") +
                    "\n"
                    "set:\n"
-                   "  experiment/trials: 33\n"
+                   "  experiment/trials: " + std::to_string(trials) + "\n"
                    "  experiment/agent/policy/projector/memory: 65536\n"
                    "parameters:\n"
                    "  experiment/agent/predictor/alpha: [0.1, 0.3]\n"
                    "  experiment/agent/predictor/lambda: {linear: [0.5, 0.7, 2]}\n"
                    "runs: 2\n"
-                   "results: " + dir + "/results\n" + extra);
+                   "results: " + dir + "/results\n");
 }
 
 std::string grls(const std::string& args, int* status = nullptr) {
@@ -79,11 +80,11 @@ TEST(GrlsExpansion, ValuesOfListsRangesAndLogRangesInGridOrder) {
                                      "  experiment/agent/policy/sampler/epsilon: [[0.05], [0.1]]\n"
                                      "runs: 3\nresults: r\n");
   const Sweep s = sweep::load(file);
-  ASSERT_EQ(s.points.size(), 12u);
-  ASSERT_EQ(s.expanded.size(), 36u);
+  ASSERT_EQ(s.points.size(), 18u);
+  ASSERT_EQ(s.expanded.size(), 54u);
   // First parameter outermost: alpha 0.01, 0.1, 1 (log-spaced), gamma 0.1, 0.3, 0.5 (step 0.2).
   const std::vector<std::string> alphas = {"0.01", "0.1", "1"}, gammas = {"0.1", "0.3", "0.5"};
-  for (size_t i = 0; i < 12; ++i) {
+  for (size_t i = 0; i < 18; ++i) {
     ASSERT_EQ(s.points[i].overrides.size(), 3u);
     EXPECT_EQ(s.points[i].overrides[0].second, alphas[i / 6]);
     EXPECT_EQ(s.points[i].overrides[1].second, gammas[(i / 2) % 3]);
@@ -97,9 +98,27 @@ TEST(GrlsExpansion, ValuesOfListsRangesAndLogRangesInGridOrder) {
     EXPECT_EQ(r.id, s.points[r.point].id + "-" + std::to_string(r.replicate));
     EXPECT_EQ(r.dir, s.results + "/runs/" + s.points[r.point].id + "/" + std::to_string(r.replicate));
   }
-  EXPECT_EQ(ids.size(), 36u);
-  EXPECT_EQ(seeds.size(), 36u);
+  EXPECT_EQ(ids.size(), 54u);
+  EXPECT_EQ(seeds.size(), 54u);
   EXPECT_EQ(s.results, fs::absolute("r").lexically_normal().string());
+}
+
+TEST(GrlsExpansion, TheSampleSweepFileExpandsToItsTenPoints) {
+  const Sweep s = sweep::load(source_path("cfg/sweeps/pendulum_alpha.yaml"));
+  EXPECT_EQ(s.base, std::vector<std::string>{source_path("cfg/pendulum/sarsa_tc.yaml")});
+  ASSERT_EQ(s.points.size(), 10u);
+  EXPECT_EQ(s.expanded.size(), 50u);
+  // Five log-spaced learning rates from 0.02 to 0.5: ratio 25^(1/4) = sqrt(5).
+  const double expected[] = {0.02, 0.02 * std::sqrt(5.0), 0.1, 0.1 * std::sqrt(5.0), 0.5};
+  for (size_t i = 0; i < 10; ++i) {
+    double alpha;
+    ASSERT_TRUE(text::parse_double(s.points[i].overrides[0].second, &alpha));
+    EXPECT_NEAR(alpha, expected[i / 2], 1e-12);
+    EXPECT_EQ(s.points[i].overrides[1].second, i % 2 ? "0.9" : "0.65");
+  }
+  EXPECT_EQ(s.points[4].overrides[0].second, "0.1");
+  EXPECT_EQ(s.points[8].overrides[0].second, "0.5");
+  EXPECT_EQ(s.set, (std::vector<sweep::Override>{{"experiment/trials", "1100"}}));
 }
 
 TEST(GrlsExpansion, IdsAndSeedsDependOnThePointNotOnTheOrder) {
@@ -340,19 +359,22 @@ TEST(GrlsLocal, OneCoreTwoCoresAndInProcessGiveTheSameSummary) {
 
 TEST(GrlsLocal, RerunSkipsCompleteRunsAndResumesAfterAKill) {
   const std::string ref = temp_dir("grls_resume_ref"), dir = temp_dir("grls_resume");
-  // Longer runs, one at a time, so that the kill lands in the middle of the sweep.
-  const std::string extra = "";
+  // One run at a time, so that the kill lands in the middle of the sweep.
   int rc;
-  std::string out = grls("-j 2 --plain -q " + shq(tiny_sweep(ref)), &rc);
+  // Longer runs (30 test episodes), so that the kill surely lands in the middle of the sweep.
+  std::string out = grls("-j 2 --plain -q " + shq(tiny_sweep(ref, 330)), &rc);
   ASSERT_EQ(rc, 0) << out;
 
-  const std::string file = tiny_sweep(dir);
+  const std::string file = tiny_sweep(dir, 330);
   const Sweep s = sweep::load(file);
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     setpgid(0, 0);
     const std::string bin = binary_path("grls");
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
     execl(bin.c_str(), bin.c_str(), "-j", "1", "--plain", "-q", file.c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
