@@ -26,24 +26,23 @@ class ProgressBar {
 };
 
 // Local processes: `jobs` runs at a time. Returns the number of failed runs.
-size_t run_local(const Sweep& sweep, const std::vector<const Run*>& todo,
-                 const RunOptions& options, int jobs, bool bar);
+size_t run_local(const Sweep& sweep, const std::vector<const Run*>& todo, const RunOptions& options,
+                 int jobs, bool bar);
 
 struct SlurmOptions {
-  size_t chunk = 1;                 // runs per array task
-  bool dry_run = false;             // print the batch script and the sbatch command only
-  bool wait = false;                // sbatch --wait, then summarize
-  std::vector<std::string> sbatch;  // extra sbatch arguments
-  std::string grls;                 // this executable (absolute)
-  std::vector<std::string> forward; // grls options every task repeats (--grld, --in-process, -o)
+  size_t chunk = 1;                  // runs per array task
+  bool dry_run = false;              // print the batch script and the sbatch command only
+  bool wait = false;                 // sbatch --wait, then summarize
+  std::vector<std::string> sbatch;   // extra sbatch arguments
+  std::string grls;                  // this executable (absolute)
+  std::vector<std::string> forward;  // grls options every task repeats (--grld, --in-process, -o)
 };
 // The batch script of an array over `tasks` tasks (one line of `task_file` each).
 std::string slurm_script(const Sweep& sweep, const SlurmOptions& options,
                          const std::string& task_file, size_t tasks, const std::string& log_dir);
 // Writes the task list and the script under <results>/slurm/ and submits them (or prints them).
 // Returns sbatch's exit status (0 on a dry run).
-int run_slurm(const Sweep& sweep, const std::vector<const Run*>& todo,
-              const SlurmOptions& options);
+int run_slurm(const Sweep& sweep, const std::vector<const Run*>& todo, const SlurmOptions& options);
 // One array task: the runs listed on line `task` of `task_file`. Returns the number failed.
 size_t run_task(const Sweep& sweep, const std::string& task_file, size_t task,
                 const RunOptions& options);

@@ -42,7 +42,8 @@ void write_manifest(const Sweep& sweep) {
   }
   std::error_code ec;
   fs::create_directories(sweep.results, ec);
-  if (ec) throw grl::Error("cannot create the results directory " + sweep.results + ": " + ec.message());
+  if (ec)
+    throw grl::Error("cannot create the results directory " + sweep.results + ": " + ec.message());
   grl::write_file_atomically(sweep.results + "/runs.csv", os.str());
 }
 
@@ -108,7 +109,9 @@ int main(int argc, char** argv) {
       for (const Run& r : sweep.expanded) {
         const RunState s = state(r);
         std::cout << r.id << "  seed " << r.seed << "  "
-                  << (s == RunState::kDone ? "done   " : s == RunState::kFailed ? "failed " : "pending")
+                  << (s == RunState::kDone     ? "done   "
+                      : s == RunState::kFailed ? "failed "
+                                               : "pending")
                   << " ";
         for (const auto& [path, value] : sweep.points[r.point].overrides) {
           std::cout << ' ' << path << '=' << value;
@@ -140,7 +143,8 @@ int main(int argc, char** argv) {
       for (const Run* r : todo) {
         std::cout << options.grld << " -q --plain -s " << r->seed;
         for (const auto& b : sweep.base) std::cout << ' ' << b;
-        for (const auto& [path, value] : sweep.overrides(*r)) std::cout << " '" << path << '=' << value << "'";
+        for (const auto& [path, value] : sweep.overrides(*r))
+          std::cout << " '" << path << '=' << value << "'";
         std::cout << '\n';
       }
       return 0;
@@ -159,15 +163,18 @@ int main(int argc, char** argv) {
       const int rc = run_slurm(sweep, todo, so);
       if (dry_run) return 0;
       if (!wait) {
-        if (rc == 0) std::cerr << "grls: submitted; when the job ends, run: grls --summary " << file << std::endl;
+        if (rc == 0)
+          std::cerr << "grls: submitted; when the job ends, run: grls --summary " << file
+                    << std::endl;
         return rc;
       }
       if (rc != 0) std::cerr << "grls: sbatch --wait exited with status " << rc << std::endl;
       return finish(sweep, quiet);
     }
     std::cerr << "grls: " << sweep.expanded.size() << " runs in " << sweep.points.size()
-              << " points, " << todo.size() << " to do, " << std::min<size_t>(jobs, std::max<size_t>(1, todo.size()))
-              << " at a time" << std::endl;
+              << " points, " << todo.size() << " to do, "
+              << std::min<size_t>(jobs, std::max<size_t>(1, todo.size())) << " at a time"
+              << std::endl;
     run_local(sweep, todo, options, jobs, bar);
     if (interrupted()) {
       std::cerr << "grls: interrupted; rerun the same command to resume" << std::endl;

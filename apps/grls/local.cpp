@@ -77,8 +77,8 @@ void ProgressBar::draw() {
   if (failed) os << " | " << failed << " failed";
   if (done > 0 && elapsed > 0) {
     os << " | " << grl::text::format_fixed(static_cast<double>(done) / elapsed * 60, 1)
-       << " runs/min | ETA " << duration(elapsed / static_cast<double>(done) *
-                                          static_cast<double>(total - done));
+       << " runs/min | ETA "
+       << duration(elapsed / static_cast<double>(done) * static_cast<double>(total - done));
   }
   os << " | " << duration(elapsed);
   std::cerr << os.str() << std::flush;
@@ -93,12 +93,13 @@ void ProgressBar::close(const std::string& what) {
   std::cerr << " in " << grl::text::format_fixed(elapsed, 2) << " s" << std::endl;
 }
 
-size_t run_local(const Sweep& sweep, const std::vector<const Run*>& todo,
-                 const RunOptions& options, int jobs, bool bar) {
+size_t run_local(const Sweep& sweep, const std::vector<const Run*>& todo, const RunOptions& options,
+                 int jobs, bool bar) {
   ProgressBar progress(todo.size(), bar);
   std::atomic<size_t> next{0}, failed{0};
   std::atomic<int> running{0};
-  const int n = static_cast<int>(std::min<size_t>(static_cast<size_t>(std::max(1, jobs)), todo.size()));
+  const int n =
+      static_cast<int>(std::min<size_t>(static_cast<size_t>(std::max(1, jobs)), todo.size()));
   std::vector<std::thread> workers;
   running = n;
   for (int w = 0; w < n; ++w) {
@@ -171,8 +172,8 @@ int run_slurm(const Sweep& sweep, const std::vector<const Run*>& todo,
   for (const auto& a : options.sbatch) command += " " + shell_quote(a);
   command += " " + shell_quote(script_file);
   if (options.dry_run) {
-    std::cout << "# " << script_file << "\n" << script << "\n# " << task_file << " (" << tasks
-              << " lines; the first ones)\n";
+    std::cout << "# " << script_file << "\n"
+              << script << "\n# " << task_file << " (" << tasks << " lines; the first ones)\n";
     std::istringstream in(list.str());
     std::string line;
     for (int i = 0; i < 5 && std::getline(in, line); ++i) std::cout << line << '\n';
@@ -184,8 +185,8 @@ int run_slurm(const Sweep& sweep, const std::vector<const Run*>& todo,
   if (ec) throw Error("cannot create " + dir + ": " + ec.message());
   write_file_atomically(task_file, list.str());
   write_file_atomically(script_file, script);
-  std::cerr << "grls: submitting " << todo.size() << " runs as " << tasks << " array tasks: "
-            << command << std::endl;
+  std::cerr << "grls: submitting " << todo.size() << " runs as " << tasks
+            << " array tasks: " << command << std::endl;
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }

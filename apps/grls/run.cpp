@@ -74,9 +74,9 @@ void write_result(const Sweep& sweep, const Run& run, const RunOptions& options,
   const Metrics m = metrics_of_curve(read_returns(run.dir), sweep.fraction);
   std::ostringstream os;
   os << "id: " << run.id << "\npoint: " << sweep.points[run.point].id
-     << "\nreplicate: " << run.replicate << "\nseed: " << run.seed
-     << "\nepisodes: " << m.episodes << "\nfinal: " << full(m.final) << "\nauc: " << full(m.auc)
-     << "\nseconds: " << full(seconds) << "\nexecutor: " << options.executor << "\n";
+     << "\nreplicate: " << run.replicate << "\nseed: " << run.seed << "\nepisodes: " << m.episodes
+     << "\nfinal: " << full(m.final) << "\nauc: " << full(m.auc) << "\nseconds: " << full(seconds)
+     << "\nexecutor: " << options.executor << "\n";
   write_file_atomically(run.dir + "/result.yaml", os.str());
 }
 
@@ -121,8 +121,9 @@ std::string run_child(const Sweep& sweep, const Run& run, const RunOptions& opti
     g_children.erase(pid);
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
-  std::string why = WIFEXITED(status) ? "grld exited with status " + std::to_string(WEXITSTATUS(status))
-                                      : "grld was killed by signal " + std::to_string(WTERMSIG(status));
+  std::string why = WIFEXITED(status)
+                        ? "grld exited with status " + std::to_string(WEXITSTATUS(status))
+                        : "grld was killed by signal " + std::to_string(WTERMSIG(status));
   // First line: the reason with grld's own last word (usually its "grld: error: ..." line).
   const std::string last = tail(err, 1);
   if (!last.empty()) why += ": " + text::trim(last);

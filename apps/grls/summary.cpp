@@ -159,9 +159,10 @@ std::string to_markdown(const Sweep& sweep, const Summary& summary) {
   std::ostringstream os;
   os << "# Sweep " << sweep.name << "\n\n";
   os << "Base configuration: ";
-  for (size_t i = 0; i < sweep.base.size(); ++i) os << (i ? ", " : "") << '`' << sweep.base[i] << '`';
-  os << "  \nMetric: `" << sweep.metric << "`, the " << metric_meaning(sweep) << " (goal: "
-     << sweep.goal << "); the other metric is shown for reference.  \n";
+  for (size_t i = 0; i < sweep.base.size(); ++i)
+    os << (i ? ", " : "") << '`' << sweep.base[i] << '`';
+  os << "  \nMetric: `" << sweep.metric << "`, the " << metric_meaning(sweep)
+     << " (goal: " << sweep.goal << "); the other metric is shown for reference.  \n";
   os << sweep.points.size() << " points x " << sweep.runs << " runs: " << summary.completed
      << " completed, " << summary.failed << " failed, " << summary.pending << " pending.\n\n";
   os << "| point |";

@@ -36,8 +36,8 @@ class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
-                         const std::string& message, const std::string& hint = "") const {
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& message,
+                         const std::string& hint = "") const {
     SourceLocation loc{file_, 0, 0};
     if (node.IsDefined() && node.Mark().line >= 0) {
       loc.line = node.Mark().line + 1;
@@ -106,8 +106,10 @@ class Reader {
     if (spec.IsSequence()) {
       for (const auto& v : spec) p.values.push_back(value(v));
     } else if (spec.IsMap()) {
-      if (spec.size() != 1) fail(spec, key, "expected one of values, range, linear, log, uniform, "
-                                            "log_uniform, integer, choice");
+      if (spec.size() != 1)
+        fail(spec, key,
+             "expected one of values, range, linear, log, uniform, "
+             "log_uniform, integer, choice");
       const std::string how = spec.begin()->first.Scalar();
       const YAML::Node arg = spec.begin()->second;
       const std::string k = key + "/" + how;
@@ -117,8 +119,9 @@ class Reader {
       } else if (how == "range") {
         const auto r = numbers(arg, k, 3, "[from, to, step]");
         if (r[2] == 0 || (r[1] - r[0]) / r[2] < 0) {
-          fail(arg, k, "expected a step that leads from " + format_number(r[0]) + " to " +
-                           format_number(r[1]) + ", found " + format_number(r[2]));
+          fail(arg, k,
+               "expected a step that leads from " + format_number(r[0]) + " to " +
+                   format_number(r[1]) + ", found " + format_number(r[2]));
         }
         const double n = std::floor((r[1] - r[0]) / r[2] + 1e-9);
         if (n > 1e6) fail(arg, k, "expected at most a million values");
@@ -131,8 +134,9 @@ class Reader {
           fail(arg, k, "expected a whole count >= 1, found " + format_number(r[2]));
         }
         if (how == "log" && (r[0] <= 0 || r[1] <= 0)) {
-          fail(arg, k, "expected positive bounds for a log range, found [" + format_number(r[0]) +
-                           ", " + format_number(r[1]) + "]");
+          fail(arg, k,
+               "expected positive bounds for a log range, found [" + format_number(r[0]) + ", " +
+                   format_number(r[1]) + "]");
         }
         const int64_t n = static_cast<int64_t>(r[2]);
         for (int64_t i = 0; i < n; ++i) {
@@ -159,7 +163,7 @@ class Reader {
         p.random = how;
         for (const auto& v : arg) p.choices.push_back(value(v));
       } else {
-        const std::vector<std::string> kinds = {"values", "range",       "linear",  "log",
+        const std::vector<std::string> kinds = {"values",  "range",       "linear",  "log",
                                                 "uniform", "log_uniform", "integer", "choice"};
         fail(spec, key, "expected one of " + text::join(kinds, ", ") + ", found '" + how + "'",
              text::did_you_mean(how, kinds));
@@ -244,13 +248,14 @@ Sweep load(const std::string& file, const std::string& results) {
   }
   if (!root.IsMap()) r.fail(root, "", "expected a map (base, parameters, runs, results...)");
 
-  static const std::vector<std::string> keys = {
-      "base", "set", "parameters", "runs", "samples", "seed", "seeds",
-      "results", "metric", "fraction", "goal", "output"};
+  static const std::vector<std::string> keys = {"base",    "set",      "parameters", "runs",
+                                                "samples", "seed",     "seeds",      "results",
+                                                "metric",  "fraction", "goal",       "output"};
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
-      r.fail(kv.first, k, "unknown key '" + k + "' (expected one of " + text::join(keys, ", ") + ")",
+      r.fail(kv.first, k,
+             "unknown key '" + k + "' (expected one of " + text::join(keys, ", ") + ")",
              text::did_you_mean(k, keys));
     }
   }
@@ -268,8 +273,9 @@ Sweep load(const std::string& file, const std::string& results) {
     const std::string f = r.string(b, "base");
     const fs::path p = fs::path(f).is_absolute() ? fs::path(f) : dir / f;
     if (!fs::is_regular_file(p, ec)) {
-      r.fail(b, "base", "expected an existing configuration file, found '" + f + "' (looked for " +
-                            p.lexically_normal().string() + ")");
+      r.fail(b, "base",
+             "expected an existing configuration file, found '" + f + "' (looked for " +
+                 p.lexically_normal().string() + ")");
     }
     s.base.push_back(p.lexically_normal().string());
   }
@@ -322,8 +328,8 @@ Sweep load(const std::string& file, const std::string& results) {
     try {
       for (const auto& [path, value] : s.set) tree.override_value(path, value);
       for (const auto& p : s.parameters) {
-        tree.override_value(p.path, p.values.empty() ? (p.choices.empty() ? "0" : p.choices[0])
-                                                     : p.values[0]);
+        tree.override_value(
+            p.path, p.values.empty() ? (p.choices.empty() ? "0" : p.choices[0]) : p.values[0]);
       }
     } catch (ConfigError& e) {
       throw ConfigError(e.message() + " (in the sweep file)", e.path(), {s.file, 0, 0}, e.hint());

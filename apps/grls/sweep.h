@@ -43,25 +43,25 @@ struct Run {
   size_t index = 0;  // position in the expansion (points in order, runs within a point)
   size_t point = 0;  // index into Sweep::points
   int64_t replicate = 0;
-  std::string id;    // "<point id>-<replicate>"
+  std::string id;  // "<point id>-<replicate>"
   uint64_t seed = 0;
-  std::string dir;   // results/runs/<point id>/<replicate>
+  std::string dir;  // results/runs/<point id>/<replicate>
 };
 
 struct Sweep {
-  std::string file;                // the sweep file (absolute)
-  std::string name;                // its stem
-  std::vector<std::string> base;   // base configuration files (absolute)
-  std::vector<Override> set;       // fixed overrides
+  std::string file;               // the sweep file (absolute)
+  std::string name;               // its stem
+  std::vector<std::string> base;  // base configuration files (absolute)
+  std::vector<Override> set;      // fixed overrides
   std::vector<Parameter> parameters;
   int64_t runs = 1;
-  int64_t samples = 0;             // joint random draws (required with random parameters)
-  uint64_t seed = 0;               // drives random draws and the derived run seeds
-  std::string seeds = "derived";   // derived | common (run k of every point uses seed + k)
-  std::string results;             // results directory (absolute)
-  std::string metric = "final";    // final | auc
-  double fraction = 0.1;           // final: mean over this last fraction of reported episodes
-  std::string goal = "max";        // max | min: which point is best
+  int64_t samples = 0;            // joint random draws (required with random parameters)
+  uint64_t seed = 0;              // drives random draws and the derived run seeds
+  std::string seeds = "derived";  // derived | common (run k of every point uses seed + k)
+  std::string results;            // results directory (absolute)
+  std::string metric = "final";   // final | auc
+  double fraction = 0.1;          // final: mean over this last fraction of reported episodes
+  std::string goal = "max";       // max | min: which point is best
   std::string output = "experiment/output";  // the parameter naming the experiment's output base
 
   std::vector<Point> points;

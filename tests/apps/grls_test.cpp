@@ -52,13 +52,16 @@ std::string tiny_sweep(const std::string& dir, int trials = 33) {
                "base: " + source_path("cfg/pendulum/sarsa_tc.yaml") +
                    "\n"
                    "set:\n"
-                   "  experiment/trials: " + std::to_string(trials) + "\n"
+                   "  experiment/trials: " +
+                   std::to_string(trials) +
+                   "\n"
                    "  experiment/agent/policy/projector/memory: 65536\n"
                    "parameters:\n"
                    "  experiment/agent/predictor/alpha: [0.1, 0.3]\n"
                    "  experiment/agent/predictor/lambda: {linear: [0.5, 0.7, 2]}\n"
                    "runs: 2\n"
-                   "results: " + dir + "/results\n");
+                   "results: " +
+                   dir + "/results\n");
 }
 
 std::string grls(const std::string& args, int* status = nullptr) {
@@ -72,13 +75,14 @@ std::string grls(const std::string& args, int* status = nullptr) {
 
 TEST(GrlsExpansion, ValuesOfListsRangesAndLogRangesInGridOrder) {
   const std::string dir = temp_dir("grls_expand");
-  const std::string file = write(dir, "s.yaml",
-                                 "base: " + source_path("cfg/pendulum/sarsa_tc.yaml") +
-                                     "\nparameters:\n"
-                                     "  experiment/agent/predictor/alpha: {log: [0.01, 1, 3]}\n"
-                                     "  experiment/agent/predictor/gamma: {range: [0.1, 0.5, 0.2]}\n"
-                                     "  experiment/agent/policy/sampler/epsilon: [[0.05], [0.1]]\n"
-                                     "runs: 3\nresults: r\n");
+  const std::string file =
+      write(dir, "s.yaml",
+            "base: " + source_path("cfg/pendulum/sarsa_tc.yaml") +
+                "\nparameters:\n"
+                "  experiment/agent/predictor/alpha: {log: [0.01, 1, 3]}\n"
+                "  experiment/agent/predictor/gamma: {range: [0.1, 0.5, 0.2]}\n"
+                "  experiment/agent/policy/sampler/epsilon: [[0.05], [0.1]]\n"
+                "runs: 3\nresults: r\n");
   const Sweep s = sweep::load(file);
   ASSERT_EQ(s.points.size(), 18u);
   ASSERT_EQ(s.expanded.size(), 54u);
@@ -96,7 +100,8 @@ TEST(GrlsExpansion, ValuesOfListsRangesAndLogRangesInGridOrder) {
     ids.insert(r.id);
     seeds.insert(r.seed);
     EXPECT_EQ(r.id, s.points[r.point].id + "-" + std::to_string(r.replicate));
-    EXPECT_EQ(r.dir, s.results + "/runs/" + s.points[r.point].id + "/" + std::to_string(r.replicate));
+    EXPECT_EQ(r.dir,
+              s.results + "/runs/" + s.points[r.point].id + "/" + std::to_string(r.replicate));
   }
   EXPECT_EQ(ids.size(), 54u);
   EXPECT_EQ(seeds.size(), 54u);
@@ -124,14 +129,16 @@ TEST(GrlsExpansion, TheSampleSweepFileExpandsToItsTenPoints) {
 TEST(GrlsExpansion, IdsAndSeedsDependOnThePointNotOnTheOrder) {
   const std::string dir = temp_dir("grls_stable");
   const std::string base = "base: " + source_path("cfg/pendulum/sarsa_tc.yaml") + "\n";
-  const Sweep a = sweep::load(write(dir, "a.yaml", base + "parameters:\n"
-                                    "  experiment/agent/predictor/alpha: [0.1, 0.2]\n"
-                                    "  experiment/agent/predictor/lambda: [0.5]\n"
-                                    "runs: 2\nresults: r\n"));
-  const Sweep b = sweep::load(write(dir, "b.yaml", base + "parameters:\n"
-                                    "  experiment/agent/predictor/lambda: [0.5, 0.9]\n"
-                                    "  experiment/agent/predictor/alpha: [0.3, 0.2]\n"
-                                    "runs: 3\nresults: r\n"));
+  const Sweep a = sweep::load(write(dir, "a.yaml",
+                                    base + "parameters:\n"
+                                           "  experiment/agent/predictor/alpha: [0.1, 0.2]\n"
+                                           "  experiment/agent/predictor/lambda: [0.5]\n"
+                                           "runs: 2\nresults: r\n"));
+  const Sweep b = sweep::load(write(dir, "b.yaml",
+                                    base + "parameters:\n"
+                                           "  experiment/agent/predictor/lambda: [0.5, 0.9]\n"
+                                           "  experiment/agent/predictor/alpha: [0.3, 0.2]\n"
+                                           "runs: 3\nresults: r\n"));
   // alpha=0.2, lambda=0.5 is point 1 of a and point 1 of b: same id, same seeds for runs 0, 1.
   ASSERT_EQ(a.points[1].overrides[0].second, "0.2");
   ASSERT_EQ(b.points[1].overrides[1].second, "0.2");
@@ -142,13 +149,15 @@ TEST(GrlsExpansion, IdsAndSeedsDependOnThePointNotOnTheOrder) {
   EXPECT_EQ(a.expanded[3].seed, b.expanded[4].seed);
   EXPECT_NE(a.expanded[2].seed, a.expanded[3].seed);
   // The sweep seed changes every derived seed; common seeds are seed + run index.
-  const Sweep c = sweep::load(write(dir, "c.yaml", base + "parameters:\n"
-                                    "  experiment/agent/predictor/alpha: [0.1, 0.2]\n"
-                                    "runs: 2\nseed: 7\nresults: r\n"));
+  const Sweep c = sweep::load(write(dir, "c.yaml",
+                                    base + "parameters:\n"
+                                           "  experiment/agent/predictor/alpha: [0.1, 0.2]\n"
+                                           "runs: 2\nseed: 7\nresults: r\n"));
   EXPECT_NE(c.expanded[0].seed, a.expanded[0].seed);
-  const Sweep d = sweep::load(write(dir, "d.yaml", base + "parameters:\n"
-                                    "  experiment/agent/predictor/alpha: [0.1, 0.2]\n"
-                                    "runs: 2\nseed: 7\nseeds: common\nresults: r\n"));
+  const Sweep d = sweep::load(write(dir, "d.yaml",
+                                    base + "parameters:\n"
+                                           "  experiment/agent/predictor/alpha: [0.1, 0.2]\n"
+                                           "runs: 2\nseed: 7\nseeds: common\nresults: r\n"));
   EXPECT_EQ(d.expanded[0].seed, 7u);
   EXPECT_EQ(d.expanded[1].seed, 8u);
   EXPECT_EQ(d.expanded[2].seed, 7u);
@@ -165,8 +174,10 @@ TEST(GrlsExpansion, RandomDrawsAreSeededBoundedAndCrossedWithTheGrid) {
                      "  experiment/agent/predictor/alpha: {log_uniform: [0.001, 1]}\n"
                      "  experiment/agent/predictor/lambda: {uniform: [0.2, 0.4]}\n"
                      "  experiment/agent/policy/projector/tilings: {integer: [4, 6]}\n"
-                     "  experiment/agent/policy/sampler/type: {choice: [sampler/epsilon_greedy, sampler/greedy]}\n"
-                     "samples: 20\nseed: " + std::to_string(seed) + "\nresults: r\n");
+                     "  experiment/agent/policy/sampler/type: {choice: [sampler/epsilon_greedy, "
+                     "sampler/greedy]}\n"
+                     "samples: 20\nseed: " +
+                     std::to_string(seed) + "\nresults: r\n");
   };
   const Sweep a = sweep::load(file(1)), a2 = sweep::load(file(1)), b = sweep::load(file(2));
   ASSERT_EQ(a.points.size(), 40u);
@@ -209,17 +220,21 @@ TEST(GrlsExpansion, ErrorsNameTheFileTheKeyAndWhatWasFound) {
     return std::string("no error");
   };
   EXPECT_TRUE(contains(error(base + "run: 3\nresults: r\n"), "did you mean 'runs'"));
-  EXPECT_TRUE(contains(error(base + "parameters:\n  experiment/agnt/predictor/alpha: [1]\nresults: r\n"),
-                       "did you mean 'agent'"));
-  EXPECT_TRUE(contains(error(base + "parameters:\n  experiment/agent/predictor/alpha: {logs: [1, 2, 3]}\n"
-                                    "results: r\n"),
-                       "found 'logs' (did you mean 'log'?)"));
-  EXPECT_TRUE(contains(error(base + "parameters:\n  experiment/agent/predictor/alpha: {log: [0, 1, 3]}\n"
-                                    "results: r\n"),
-                       "positive bounds"));
-  EXPECT_TRUE(contains(error(base + "parameters:\n  experiment/agent/predictor/alpha: {uniform: [0, 1]}\n"
-                                    "results: r\n"),
-                       "samples"));
+  EXPECT_TRUE(
+      contains(error(base + "parameters:\n  experiment/agnt/predictor/alpha: [1]\nresults: r\n"),
+               "did you mean 'agent'"));
+  EXPECT_TRUE(
+      contains(error(base + "parameters:\n  experiment/agent/predictor/alpha: {logs: [1, 2, 3]}\n"
+                            "results: r\n"),
+               "found 'logs' (did you mean 'log'?)"));
+  EXPECT_TRUE(
+      contains(error(base + "parameters:\n  experiment/agent/predictor/alpha: {log: [0, 1, 3]}\n"
+                            "results: r\n"),
+               "positive bounds"));
+  EXPECT_TRUE(
+      contains(error(base + "parameters:\n  experiment/agent/predictor/alpha: {uniform: [0, 1]}\n"
+                            "results: r\n"),
+               "samples"));
   EXPECT_TRUE(contains(error("base: nowhere.yaml\nresults: r\n"), "nowhere.yaml"));
   EXPECT_TRUE(contains(error(base + "runs: 0\nresults: r\n"), "found the value '0'"));
   EXPECT_TRUE(contains(error(base + "metric: best\nresults: r\n"), "expected one of final, auc"));
@@ -424,7 +439,8 @@ TEST(GrlsLocal, AFailedRunIsRecordedAndDoesNotStopTheOthers) {
                                      "  experiment/agent/policy/projector/memory: 65536\n"
                                      "parameters:\n"
                                      "  experiment/agent/predictor/lambda: [0.5, lots, 0.7]\n"
-                                     "runs: 2\nresults: " + dir + "/results\n");
+                                     "runs: 2\nresults: " +
+                                     dir + "/results\n");
   int rc;
   const std::string out = grls("-j 2 --plain " + shq(file), &rc);
   EXPECT_EQ(rc, 3) << out;
@@ -450,9 +466,8 @@ TEST(GrlsLocal, AFailedRunIsRecordedAndDoesNotStopTheOthers) {
 TEST(GrlsSlurm, DryRunPrintsTheArrayScriptAndSubmitsNothing) {
   const std::string dir = temp_dir("grls_slurm_dry");
   int rc;
-  const std::string out = grls("--slurm --chunk 3 --dry-run --sbatch=--partition=grls " +
-                                   shq(tiny_sweep(dir)),
-                               &rc);
+  const std::string out =
+      grls("--slurm --chunk 3 --dry-run --sbatch=--partition=grls " + shq(tiny_sweep(dir)), &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_TRUE(contains(out, "#SBATCH --array=0-2\n")) << out;  // 8 runs in chunks of 3
   EXPECT_TRUE(contains(out, "--task \"$SLURM_ARRAY_TASK_ID\"")) << out;
@@ -473,7 +488,8 @@ TEST(GrlsSlurm, ASingleNodeClusterGivesTheLocalSummary) {
       run_command(cmd, &ignored);
     }
   } stop{"sh " + shq(script) + " stop " + shq(cluster)};
-  ASSERT_EQ(start, 0) << conf << read_file(cluster + "/slurmctld.log") << read_file(cluster + "/slurmd.log");
+  ASSERT_EQ(start, 0) << conf << read_file(cluster + "/slurmctld.log")
+                      << read_file(cluster + "/slurmd.log");
   conf = text::trim(conf);
 
   const std::string ref = temp_dir("grls_slurm_ref"), dir = temp_dir("grls_slurm");
