@@ -1,6 +1,6 @@
 # grls, the sweep runner. The expansion, execution and aggregation live in a small library that
 # the tests link too; the MPI executor is built only when MPI is found.
-add_library(grls_lib STATIC sweep.cpp run.cpp summary.cpp local.cpp)
+add_library(grls_lib STATIC sweep.cpp run.cpp summary.cpp plot.cpp local.cpp)
 target_include_directories(grls_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grls_lib PUBLIC grl PRIVATE yaml-cpp)
 

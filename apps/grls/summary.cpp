@@ -214,6 +214,7 @@ std::string to_markdown(const Sweep& sweep, const Summary& summary) {
 void write_summary(const Sweep& sweep, const Summary& summary) {
   write_file_atomically(sweep.results + "/summary.csv", to_csv(sweep, summary));
   write_file_atomically(sweep.results + "/summary.md", to_markdown(sweep, summary));
+  write_file_atomically(sweep.results + "/summary.svg", to_svg(sweep, summary));
 }
 
 }  // namespace grl::sweep

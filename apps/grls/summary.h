@@ -37,7 +37,9 @@ struct Summary {
 Summary summarize(const Sweep& sweep);
 std::string to_csv(const Sweep& sweep, const Summary& summary);
 std::string to_markdown(const Sweep& sweep, const Summary& summary);
-// Writes <results>/summary.csv and summary.md (atomically).
+// A plot of the chosen metric (mean and 95% CI) against the first parameter, as SVG.
+std::string to_svg(const Sweep& sweep, const Summary& summary);
+// Writes <results>/summary.csv, summary.md and summary.svg (atomically).
 void write_summary(const Sweep& sweep, const Summary& summary);
 
 }  // namespace grl::sweep

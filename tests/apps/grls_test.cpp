@@ -370,6 +370,12 @@ TEST(GrlsLocal, OneCoreTwoCoresAndInProcessGiveTheSameSummary) {
   EXPECT_EQ(sa, read_file(b + "/results/summary.csv"));
   EXPECT_EQ(sa, read_file(c + "/results/summary.csv"));
   EXPECT_EQ(read_file(a + "/results/summary.md"), read_file(b + "/results/summary.md"));
+  // The plot: one marker per point, the same whichever executor ran the sweep.
+  const std::string svg = read_file(a + "/results/summary.svg");
+  size_t markers = 0;
+  for (size_t pos = 0; (pos = svg.find("<circle", pos)) != std::string::npos; ++pos) ++markers;
+  EXPECT_EQ(markers, 4u) << svg;
+  EXPECT_EQ(svg, read_file(c + "/results/summary.svg"));
 }
 
 TEST(GrlsLocal, RerunSkipsCompleteRunsAndResumesAfterAKill) {
