@@ -64,8 +64,9 @@ for r in $(seq "$repeats"); do
 done
 
 if conf=$(sh "$src/tests/apps/slurm_local.sh" start "$work/cluster" 2>/dev/null); then
+  # Once each: an array of 40 one-run tasks takes about a minute on a local cluster.
   for chunk in 1 40; do
-    for r in $(seq "$repeats"); do
+    for r in 1; do
       rm -rf "$work/overhead"; t0=$(now)
       SLURM_CONF=$conf "$bin/grls" --slurm --wait --chunk $chunk --plain -q "$work/overhead.yaml" >/dev/null 2>&1
       t1=$(now)

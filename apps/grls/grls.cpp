@@ -51,7 +51,7 @@ int finish(const Sweep& sweep, bool quiet) {
   const Summary summary = summarize(sweep);
   write_summary(sweep, summary);
   if (!quiet) std::cout << to_markdown(sweep, summary);
-  std::cerr << "grls: summary in " << sweep.results << "/summary.csv and summary.md" << std::endl;
+  std::cerr << "grls: summary in " << sweep.results << "/summary.{csv,md,svg}" << std::endl;
   if (summary.failed > 0) return 3;
   return summary.pending > 0 ? 4 : 0;
 }
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "grls: run a parameter study. Expands a sweep file (base configuration, parameters to vary, "
       "runs per point, results directory) into runs with stable ids and seeds, executes the ones "
-      "not yet complete, and writes summary.csv and summary.md to the results directory."};
+      "not yet complete, and writes summary.csv, summary.md and summary.svg to the results directory."};
   std::string file, results, grld, task_file;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int64_t task = -1;
