@@ -36,8 +36,10 @@ echo "== throughput: 8 runs x 110,000 steps"
 for r in $(seq "$repeats"); do
   for j in 1 2; do
     rm -rf "$work/throughput"
-    t0=$(now); "$bin/grls" -j $j --plain -q "$work/throughput.yaml" 2>/dev/null; t1=$(now)
-    echo "repeat $r  -j $j  $(elapsed "$t0" "$t1") s  (load $(cut -d' ' -f1 /proc/loadavg))"
+    l=$(cut -d' ' -f1 /proc/loadavg)
+    /usr/bin/time -f "%e %U %S" -o "$work/time" "$bin/grls" -j $j --plain -q "$work/throughput.yaml" 2>/dev/null
+    read -r wall user sys < "$work/time"
+    echo "repeat $r  -j $j  wall $wall s  cpu $(awk -v u="$user" -v s="$sys" 'BEGIN { print u + s }') s  (load before $l)"
   done
 done
 
