@@ -9,3 +9,6 @@ if(GRL_BUILD_TESTS)
   enable_testing()
 endif()
 add_subdirectory(grlc)
+
+# Parameter studies (grls)
+add_subdirectory(grls)

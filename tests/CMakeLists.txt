@@ -97,3 +97,9 @@ if(GRL_FUZZ)
     DISCOVERY_TIMEOUT 120
     PROPERTIES TIMEOUT 900 LABELS core-asan)
 endif()
+
+# Sweep runner (apps/grls): its tests use the expansion and statistics directly and run grls.
+if(TARGET grls_lib)
+  target_link_libraries(grl_tests PRIVATE grls_lib)
+  add_dependencies(grl_tests grls)
+endif()
