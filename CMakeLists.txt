@@ -34,13 +34,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # PNG pictures of visualizer/file (src/visualizations/canvas.cpp)
 
 # The library: core plus every component under src/. Components register themselves with one
 # macro in their own .cpp file; globbing means adding a component never edits a list here.
 file(GLOB_RECURSE GRL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(grl SHARED ${GRL_SOURCES})
 target_include_directories(grl PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
-target_link_libraries(grl PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+target_link_libraries(grl PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp ZLIB::ZLIB ${CMAKE_DL_LIBS})
 target_precompile_headers(grl PRIVATE <Eigen/Core> <string> <vector> <memory>)
 
 # Optional add-ons: each addons/<name>/CMakeLists.txt checks its dependency, reports, and adds

@@ -11,6 +11,7 @@
 #include "grl/agents/agent.h"
 #include "grl/core/component.h"
 #include "grl/core/io.h"
+#include "grl/core/pause.h"
 #include "grl/core/stop.h"
 #include "grl/core/text.h"
 #include "grl/core/tree.h"
@@ -94,6 +95,7 @@ class OnlineLearningExperiment : public Experiment {
   }
 
   Vector run() override {
+    const LearningScope learning;  // visualizers read the models only at pause points
     if (!output_.empty() && tree() != nullptr) {
       ensure_parent_directory(output_);
       write_file_atomically(output_ + identity_ + ".yaml", tree()->dump());
@@ -199,6 +201,7 @@ class OnlineLearningExperiment : public Experiment {
     int terminal = kContinue;
     auto next_tick = Clock::now();
     for (int64_t k = 1; terminal == kContinue && !stop_requested(); ++k) {
+      pause_point();
       action_->set(act_.v);
       double reward = 0;
       const double tau = environment_->step(act_.v, &obs_, &reward, &terminal);

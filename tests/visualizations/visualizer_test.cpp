@@ -1,0 +1,225 @@
+// The visualizers end to end: every sample configuration of cfg/visualization renders PNG files
+// through grld, drawing never changes learning results, and under Xvfb visualizer/glut opens a
+// window whose screenshot shows the pendulum.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "grl/core/configurable.h"
+#include "grl/visualizations/canvas.h"
+#include "support/test_util.h"
+
+namespace grl::testing {
+namespace {
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+// The configuration a cfg/visualization file is meant for, from its "#   grld cfg/... cfg/visualization/x.yaml" line.
+std::string base_config(const std::string& overlay) {
+  std::istringstream in(read_file(overlay));
+  static const std::regex usage(R"(#\s+grld (cfg/\S+\.yaml) cfg/visualization/\S+\.yaml.*)");
+  std::smatch m;
+  for (std::string line; std::getline(in, line);)
+    if (std::regex_match(line, m, usage)) return m[1];
+  return "";
+}
+
+struct Picture {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;
+  size_t colours() const {
+    std::set<uint32_t> c;
+    for (size_t i = 0; i + 2 < rgb.size(); i += 3) c.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
+    return c.size();
+  }
+};
+
+bool load_png(const std::string& path, Picture* p) {
+  return decode_png(read_file(path), &p->width, &p->height, &p->rgb);
+}
+
+TEST(Visualizer, EverySampleConfigurationRendersPictures) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(source_path("cfg/visualization"))) {
+    const std::string overlay = entry.path().string();
+    if (entry.path().extension() != ".yaml" || overlay.find("glut") != std::string::npos) continue;
+    SCOPED_TRACE(overlay);
+    const std::string base = base_config(overlay);
+    ASSERT_FALSE(base.empty()) << overlay << " has no '#   grld cfg/... cfg/visualization/...' usage line";
+    const std::string dir = temp_dir("vis_" + entry.path().stem().string());
+    std::string out;
+    const int status = run_command(binary_path("grld") + " --quiet " + quoted(source_path(base)) + " " +
+                                       quoted(overlay) + " experiment/trials=2 experiment/output=" +
+                                       quoted(dir + "/out") + " visualizer/output=" + quoted(dir + "/pics"),
+                                   &out);
+    ASSERT_EQ(status, 0) << out;
+    std::vector<std::string> pictures;
+    for (const auto& p : std::filesystem::directory_iterator(dir + "/pics")) pictures.push_back(p.path().string());
+    EXPECT_FALSE(pictures.empty());
+    for (const std::string& path : pictures) {
+      Picture p;
+      ASSERT_TRUE(load_png(path, &p)) << path;
+      EXPECT_EQ(p.height, 400) << path;
+      EXPECT_GE(p.colours(), 3u) << path << " is (nearly) blank";
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 10);
+}
+
+TEST(Visualizer, PendulumValueFieldShowsTheLearnedValues) {
+  // After 60 episodes the swing-up value is far from uniform: the field uses most of the ramp.
+  const std::string dir = temp_dir("vis_value");
+  std::string out;
+  ASSERT_EQ(run_command(binary_path("grld") + " --quiet " + quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+                            quoted(source_path("cfg/visualization/pendulum.yaml")) +
+                            " experiment/trials=60 visualizer/interval=0 experiment/output=" + quoted(dir + "/out") +
+                            " visualizer/output=" + quoted(dir + "/pics"),
+                        &out),
+            0)
+      << out;
+  Picture p;
+  ASSERT_TRUE(load_png(dir + "/pics/value.png", &p));
+  int red = 0, blue = 0;
+  for (size_t i = 0; i + 2 < p.rgb.size(); i += 3) {
+    red += p.rgb[i] > 200 && p.rgb[i + 2] < 60;
+    blue += p.rgb[i + 2] > 200 && p.rgb[i] < 60;
+  }
+  EXPECT_GT(red, 100);
+  EXPECT_GT(blue, 100);
+  EXPECT_GE(p.colours(), 50u);
+}
+
+// Columns 1-5 of an online_learning output file (the wall time differs between runs).
+std::string without_wall_time(const std::string& text) {
+  std::istringstream in(text);
+  std::string result;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string f;
+    for (int i = 0; i < 5 && fields >> f; ++i) result += f + " ";
+    result += "\n";
+  }
+  return result;
+}
+
+TEST(Visualizer, DrawingDoesNotChangeLearningResults) {
+  // The visualizer evaluates the policy every 10 ms while learning runs; it reads the models only
+  // at the learning loop's pause points, so every number of the run is unchanged.
+  const std::string dir = temp_dir("vis_determinism");
+  const std::string common = binary_path("grld") + " --quiet " + quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) +
+                             " experiment/trials=40";
+  std::string out;
+  ASSERT_EQ(run_command(common + " experiment/output=" + quoted(dir + "/plain"), &out), 0) << out;
+  ASSERT_EQ(run_command(common + " " + quoted(source_path("cfg/visualization/pendulum.yaml")) +
+                            " visualizer/interval=0.01 value/points=256 experiment/output=" + quoted(dir + "/drawn") +
+                            " visualizer/output=" + quoted(dir + "/pics"),
+                        &out),
+            0)
+      << out;
+  const std::string plain = without_wall_time(read_file(dir + "/plain-0.txt"));
+  EXPECT_FALSE(plain.empty());
+  EXPECT_EQ(plain, without_wall_time(read_file(dir + "/drawn-0.txt")));
+}
+
+TEST(Visualizer, NumberedFramesAreWrittenWhileLearningRuns) {
+  const std::string dir = temp_dir("vis_frames");
+  std::string out;
+  // 8 episodes of 100 steps at 200 Hz take 4 s: at 0.5 s per picture, several frames.
+  ASSERT_EQ(run_command(binary_path("grld") + " --quiet " + quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+                            quoted(source_path("cfg/visualization/pendulum.yaml")) +
+                            " experiment/trials=8 experiment/rate=200 visualizer/interval=0.5 visualizer/frames=1"
+                            " experiment/output=" + quoted(dir + "/out") + " visualizer/output=" + quoted(dir + "/pics"),
+                        &out),
+            0)
+      << out;
+  int frames = 0;
+  for (const auto& p : std::filesystem::directory_iterator(dir + "/pics")) {
+    const std::string name = p.path().filename().string();
+    EXPECT_TRUE(std::regex_match(name, std::regex(R"((visualization|value|angle)-\d{6}\.png)"))) << name;
+    frames += name.rfind("visualization-", 0) == 0;
+  }
+  EXPECT_GE(frames, 3);
+}
+
+// XWD screenshot (xwd -root): counts pixels near an RGB colour.
+struct Screenshot {
+  int width = 0, height = 0;
+  std::vector<uint32_t> pixels;  // 0xRRGGBB
+  int count(int r, int g, int b, int tolerance) const {
+    int n = 0;
+    for (uint32_t p : pixels) {
+      const int pr = (p >> 16) & 0xff, pg = (p >> 8) & 0xff, pb = p & 0xff;
+      n += std::abs(pr - r) <= tolerance && std::abs(pg - g) <= tolerance && std::abs(pb - b) <= tolerance;
+    }
+    return n;
+  }
+};
+
+bool parse_xwd(const std::string& data, Screenshot* shot) {
+  auto u32 = [&](size_t at) {
+    return static_cast<uint32_t>(static_cast<uint8_t>(data[at])) << 24 | static_cast<uint8_t>(data[at + 1]) << 16 |
+           static_cast<uint8_t>(data[at + 2]) << 8 | static_cast<uint8_t>(data[at + 3]);
+  };
+  if (data.size() < 100) return false;
+  const uint32_t header = u32(0), width = u32(16), height = u32(20), byte_order = u32(28), bpp = u32(44),
+                 stride = u32(48), ncolors = u32(76);
+  if (bpp != 32) return false;
+  const size_t start = header + static_cast<size_t>(ncolors) * 12;
+  if (data.size() < start + static_cast<size_t>(stride) * height) return false;
+  shot->width = static_cast<int>(width);
+  shot->height = static_cast<int>(height);
+  shot->pixels.clear();
+  for (uint32_t y = 0; y < height; ++y)
+    for (uint32_t x = 0; x < width; ++x) {
+      const size_t at = start + static_cast<size_t>(y) * stride + x * 4;
+      uint32_t v = 0;
+      for (int k = 0; k < 4; ++k) {
+        const uint32_t b = static_cast<uint8_t>(data[at + k]);
+        v |= byte_order == 0 ? b << (8 * k) : b << (8 * (3 - k));
+      }
+      shot->pixels.push_back(v & 0xffffff);
+    }
+  return true;
+}
+
+TEST(Visualizer, GlutWindowUnderXvfbShowsThePendulum) {
+  if (Registry::instance().find("visualizer/glut") == nullptr) GTEST_SKIP() << "built without addons/gl";
+  std::string out;
+  if (run_command("command -v Xvfb && command -v xwd", &out) != 0) GTEST_SKIP() << "Xvfb or xwd not installed";
+  const std::string dir = temp_dir("vis_glut");
+  // A free display number; the screenshot is taken while learning runs (5 episodes at 100 Hz).
+  const std::string script = dir + "/run.sh";
+  std::ofstream(script) << "set -u\n"
+                           "d=99; while [ -e /tmp/.X$d-lock ] || [ -e /tmp/.X11-unix/X$d ]; do d=$((d+1)); done\n"
+                           "Xvfb :$d -screen 0 1024x480x24 -br -nolisten tcp >/dev/null 2>&1 & xvfb=$!\n"
+                           "for i in $(seq 50); do [ -e /tmp/.X11-unix/X$d ] && break; sleep 0.1; done\n"
+                           "DISPLAY=:$d " + binary_path("grld") + " --quiet " +
+                               quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+                               quoted(source_path("cfg/visualization/pendulum_glut.yaml")) +
+                               " experiment/trials=5 experiment/rate=100 experiment/output=" + quoted(dir + "/out") +
+                               " & grld=$!\n"
+                           "sleep 3\n"
+                           "xwd -root -silent -display :$d > " + quoted(dir + "/shot.xwd") + "; shot=$?\n"
+                           "wait $grld; status=$?\n"
+                           "kill $xvfb; wait $xvfb 2>/dev/null\n"
+                           "[ $shot -eq 0 ] && exit $status || exit 90\n";
+  ASSERT_EQ(run_command("sh " + quoted(script), &out), 0) << out;
+  Screenshot shot;
+  ASSERT_TRUE(parse_xwd(read_file(dir + "/shot.xwd"), &shot));
+  EXPECT_EQ(shot.width, 1024);
+  EXPECT_EQ(shot.height, 480);
+  // The pendulum window's white background and blue pole, and the value window's jet colours.
+  EXPECT_GT(shot.count(255, 255, 255, 2), 20000);
+  EXPECT_GT(shot.count(26, 51, 217, 3), 200);
+  EXPECT_GT(shot.count(0, 0, 0, 0), 1000);  // the black root window around them
+}
+
+}  // namespace
+}  // namespace grl::testing
