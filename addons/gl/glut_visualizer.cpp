@@ -156,6 +156,7 @@ class GlutVisualizer : public Visualizer {
     height_ = config.get<int>("height");
     if (running().exchange(true))
       throw ConfigError("only one visualizer/glut can run at a time (GLUT has one main loop per process)", path());
+    XInitThreads();  // Xlib is used from this thread (the check below) and the GLUT thread
     Display* display = XOpenDisplay(nullptr);
     if (display == nullptr) {
       running() = false;

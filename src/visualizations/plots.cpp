@@ -1,6 +1,10 @@
 // Plots of signals (manual Z.14 and Z.17).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 
 #include "grl/core/text.h"
 #include "grl/signals/signal.h"
@@ -26,7 +30,9 @@ void check_limits(const Vector& dims, const Vector& min, const Vector& max, cons
 double normalised(double v, double lo, double hi) { return hi > lo ? (v - lo) / (hi - lo) : 0.5; }
 
 // Z.14: the last `memory` values of input_dims of a signal against time, each scaled to its
-// [input_min, input_max]; a new point whenever the signal changed since the last update.
+// [input_min, input_max]. A sampling thread reads the signal (wait-free) every 10 ms and keeps a
+// point whenever it changed, so the plot does not depend on how often a visualizer draws; render()
+// also samples.
 class StateVisualization : public Visualization {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
@@ -45,7 +51,20 @@ class StateVisualization : public Visualization {
     memory_ = config.get<size_t>("memory");
     signal_ = &config.require<VectorSignal>("state");
     history_.assign(static_cast<size_t>(dims_.size()), std::vector<double>(memory_, kNaN));
+    sampler_ = std::thread([this] {
+      std::unique_lock<std::mutex> lock(sample_mutex_);
+      while (!wake_.wait_for(lock, std::chrono::milliseconds(10), [this] { return stop_; })) sample();
+    });
     attach();
+  }
+
+  ~StateVisualization() override {
+    {
+      std::lock_guard<std::mutex> lock(sample_mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    if (sampler_.joinable()) sampler_.join();
   }
 
  public:
@@ -54,6 +73,15 @@ class StateVisualization : public Visualization {
  protected:
 
   void update() override {
+    std::lock_guard<std::mutex> lock(sample_mutex_);
+    sample();
+    filled_copy_ = filled_;
+    next_copy_ = next_;
+    copy_ = history_;
+  }
+
+  // With sample_mutex_ held.
+  void sample() {
     const uint64_t version = signal_->version();
     if (version == version_) return;
     version_ = version;
@@ -70,11 +98,11 @@ class StateVisualization : public Visualization {
     c.clear(colors::kWhite);
     c.view(-0.02, -0.05, 1.02, 1.05);
     c.frame({0, 0}, {1, 1}, colors::kGrey, 1);
-    for (size_t i = 0; i < history_.size(); ++i) {
+    for (size_t i = 0; i < copy_.size(); ++i) {
       line_.clear();
-      for (size_t k = 0; k < filled_; ++k) {
-        const size_t at = (next_ + memory_ - filled_ + k) % memory_;
-        const double v = history_[i][at];
+      for (size_t k = 0; k < filled_copy_; ++k) {
+        const size_t at = (next_copy_ + memory_ - filled_copy_ + k) % memory_;
+        const double v = copy_[i][at];
         if (!std::isfinite(v)) continue;
         line_.push_back({static_cast<double>(k) / (memory_ - 1),
                          std::clamp(normalised(v, min_[i], max_[i]), 0.0, 1.0)});
@@ -85,10 +113,14 @@ class StateVisualization : public Visualization {
 
  private:
   Vector dims_, min_, max_, value_;
-  size_t memory_ = 256, next_ = 0, filled_ = 0;
+  size_t memory_ = 256, next_ = 0, filled_ = 0, next_copy_ = 0, filled_copy_ = 0;
   uint64_t version_ = 0;
   VectorSignal* signal_ = nullptr;
-  std::vector<std::vector<double>> history_;
+  std::vector<std::vector<double>> history_, copy_;
+  std::mutex sample_mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;
+  std::thread sampler_;
   std::vector<Point2> line_;
 };
 

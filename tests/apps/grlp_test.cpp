@@ -85,7 +85,7 @@ TEST(Grlp, StepsAxisAndSingleRun) {
   ASSERT_EQ(rows.size(), 4u);
   for (size_t t = 0; t < rows.size(); ++t) {
     EXPECT_EQ(rows[t][0], 100.0 * (t + 1));
-    EXPECT_NEAR(rows[t][1], (-1000 + 40.0 * t) / 3, 1e-5);
+    EXPECT_NEAR(rows[t][1], (-1000 + 40.0 * t) / 3, 1e-3);  // the file has 6 digits
     EXPECT_EQ(rows[t][2], rows[t][1]);  // one run: no band
   }
   EXPECT_NE(read_file(dir + "/one.svg").find("<svg"), std::string::npos);

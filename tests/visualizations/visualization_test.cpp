@@ -34,7 +34,7 @@ class FunctionMapping : public Mapping {
   std::string function_;
   std::atomic<int> calls{0};
 };
-GRL_REGISTER_TYPE(FunctionMapping, "testing/visualization/function", "Known functions (test only)");
+GRL_REGISTER_TYPE(FunctionMapping, "mapping/test/function", "Known functions (test only)");
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
@@ -117,7 +117,7 @@ TEST(Visualizations, LinearFieldHasTheMeanColourOfTheJetRamp) {
   // A function whose values are uniform over the field: the jet ramp's mean colour is
   // (1/2, 2/3, 1/2) (integrate its three piecewise linear channels over [0, 1]).
   auto tree = build(std::string(kVisualizer) +
-                    "f: {type: testing/visualization/function, function: x0}\n"
+                    "f: {type: mapping/test/function, function: x0}\n"
                     "visualization: {type: visualization/field/mapping, mapping: f, field_dims: [0, 1],\n"
                     "  input_min: [0, 0], input_max: [1, 1], points: 4096}\n");
   RasterCanvas c(128, 128);
@@ -142,7 +142,7 @@ TEST(Visualizations, LinearFieldHasTheMeanColourOfTheJetRamp) {
 TEST(Visualizations, FieldGradientFollowsTheFunction) {
   // x0 - x1 on [0,1]^2: lowest (blue) top left, highest (red) bottom right (y points up).
   auto tree = build(std::string(kVisualizer) +
-                    "f: {type: testing/visualization/function, function: x0-x1}\n"
+                    "f: {type: mapping/test/function, function: x0-x1}\n"
                     "visualization: {type: visualization/field/mapping, mapping: f,\n"
                     "  input_min: [0, 0], input_max: [1, 1], points: 1024}\n");
   RasterCanvas c(64, 64);
@@ -163,7 +163,7 @@ TEST(Visualizations, ProjectionCollapsesTheHiddenDimensions) {
   // (decreasing), and the mean is 0 everywhere (a uniform field).
   auto render = [](const std::string& projection, RasterCanvas* c) {
     auto tree = build(std::string(kVisualizer) +
-                      "f: {type: testing/visualization/function, function: x0*x2}\n"
+                      "f: {type: mapping/test/function, function: x0*x2}\n"
                       "visualization: {type: visualization/field/mapping, mapping: f, projection: " +
                       projection + ",\n  input_min: [0, 0, -1], input_max: [1, 1, 1], points: 4096}\n");
     visualization(*tree, "visualization")->render(*c);
@@ -185,7 +185,7 @@ TEST(Visualizations, ProjectionCollapsesTheHiddenDimensions) {
 TEST(Visualizations, FieldResolutionFollowsTheManualRule) {
   // n = 4 ceil(points^(1/d) / 4) per dimension: 1000 points over 3 dims -> 12^3.
   auto tree = build(std::string(kVisualizer) +
-                    "f: {type: testing/visualization/function, function: x0*x2}\n"
+                    "f: {type: mapping/test/function, function: x0*x2}\n"
                     "visualization: {type: visualization/field/mapping, mapping: f,\n"
                     "  input_min: [0, 0, 0], input_max: [1, 1, 1], points: 1000}\n");
   RasterCanvas c(32, 32);
@@ -196,7 +196,7 @@ TEST(Visualizations, FieldResolutionFollowsTheManualRule) {
 TEST(Visualizations, SliceFixesTheOtherDimensionsAtTheOperatingPoint) {
   // x0 * x2 at x2 = -1: decreasing to the right.
   auto tree = build(std::string(kVisualizer) +
-                    "f: {type: testing/visualization/function, function: x0*x2}\n"
+                    "f: {type: mapping/test/function, function: x0*x2}\n"
                     "visualization: {type: visualization/slice, mapping: f, field_dims: [0, 1],\n"
                     "  input_min: [0, 0, -1], input_max: [1, 1, 1], operating_point: [0, 0, -1], points: 400}\n");
   RasterCanvas c(40, 40);
@@ -208,7 +208,7 @@ TEST(Visualizations, SliceFixesTheOtherDimensionsAtTheOperatingPoint) {
 
 TEST(Visualizations, BadFieldDimensionsAreConfigErrors) {
   const std::string e = build_error(std::string(kVisualizer) +
-                                    "f: {type: testing/visualization/function}\n"
+                                    "f: {type: mapping/test/function}\n"
                                     "visualization: {type: visualization/field/mapping, mapping: f, field_dims: [0, 5],\n"
                                     "  input_min: [0, 0], input_max: [1, 1]}\n");
   EXPECT_TRUE(contains(e, "visualization: field_dims entry 5 is not an input dimension (0..1)")) << e;

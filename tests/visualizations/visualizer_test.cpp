@@ -3,6 +3,7 @@
 // window whose screenshot shows the pendulum.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -51,10 +52,11 @@ TEST(Visualizer, EverySampleConfigurationRendersPictures) {
     SCOPED_TRACE(overlay);
     const std::string base = base_config(overlay);
     ASSERT_FALSE(base.empty()) << overlay << " has no '#   grld cfg/... cfg/visualization/...' usage line";
+    // At 1000 steps per second the signal plots (sampled every 10 ms) get enough points.
     const std::string dir = temp_dir("vis_" + entry.path().stem().string());
     std::string out;
     const int status = run_command(binary_path("grld") + " --quiet " + quoted(source_path(base)) + " " +
-                                       quoted(overlay) + " experiment/trials=2 experiment/output=" +
+                                       quoted(overlay) + " experiment/trials=2 experiment/rate=1000 experiment/output=" +
                                        quoted(dir + "/out") + " visualizer/output=" + quoted(dir + "/pics"),
                                    &out);
     ASSERT_EQ(status, 0) << out;
@@ -170,19 +172,23 @@ bool parse_xwd(const std::string& data, Screenshot* shot) {
   if (data.size() < 100) return false;
   const uint32_t header = u32(0), width = u32(16), height = u32(20), byte_order = u32(28), bpp = u32(44),
                  stride = u32(48), ncolors = u32(76);
-  if (bpp != 32) return false;
+  // Xvfb reports 24 or 32 bits per pixel for the same 4-byte pixels; the stride says which.
+  if ((bpp != 24 && bpp != 32) || width == 0) return (void)std::fprintf(stderr, "xwd: %u bits per pixel\n", bpp), false;
+  const uint32_t bytes = stride / width;
+  if (bytes != 3 && bytes != 4) return (void)std::fprintf(stderr, "xwd: %u bytes per pixel\n", bytes), false;
   const size_t start = header + static_cast<size_t>(ncolors) * 12;
-  if (data.size() < start + static_cast<size_t>(stride) * height) return false;
+  if (data.size() < start + static_cast<size_t>(stride) * height)
+    return (void)std::fprintf(stderr, "xwd: %zu bytes, expected %zu\n", data.size(), start + static_cast<size_t>(stride) * height), false;
   shot->width = static_cast<int>(width);
   shot->height = static_cast<int>(height);
   shot->pixels.clear();
   for (uint32_t y = 0; y < height; ++y)
     for (uint32_t x = 0; x < width; ++x) {
-      const size_t at = start + static_cast<size_t>(y) * stride + x * 4;
+      const size_t at = start + static_cast<size_t>(y) * stride + x * bytes;
       uint32_t v = 0;
-      for (int k = 0; k < 4; ++k) {
+      for (uint32_t k = 0; k < bytes; ++k) {
         const uint32_t b = static_cast<uint8_t>(data[at + k]);
-        v |= byte_order == 0 ? b << (8 * k) : b << (8 * (3 - k));
+        v |= byte_order == 0 ? b << (8 * k) : b << (8 * (bytes - 1 - k));
       }
       shot->pixels.push_back(v & 0xffffff);
     }
@@ -212,7 +218,8 @@ TEST(Visualizer, GlutWindowUnderXvfbShowsThePendulum) {
                            "[ $shot -eq 0 ] && exit $status || exit 90\n";
   ASSERT_EQ(run_command("sh " + quoted(script), &out), 0) << out;
   Screenshot shot;
-  ASSERT_TRUE(parse_xwd(read_file(dir + "/shot.xwd"), &shot));
+  const std::string xwd = read_file(dir + "/shot.xwd");
+  ASSERT_TRUE(parse_xwd(xwd, &shot)) << xwd.size() << " bytes; " << out;
   EXPECT_EQ(shot.width, 1024);
   EXPECT_EQ(shot.height, 480);
   // The pendulum window's white background and blue pole, and the value window's jet colours.
