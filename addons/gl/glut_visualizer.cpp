@@ -12,7 +12,8 @@
 #include "grl/core/log.h"
 #include "grl/visualizations/visualization.h"
 
-// After Eigen (through the grl headers): X11 defines macros (Success, None) that Eigen uses as names.
+// After Eigen (through the grl headers): X11 defines macros (Success, None) that Eigen uses as
+// names.
 #include <GL/freeglut.h>
 #include <X11/Xlib.h>
 
@@ -45,7 +46,10 @@ class GlCanvas : public Canvas {
     const double sx = (x1_ - x0_) / width_, sy = (y1_ - y0_) / height_;
     double dx = (b.x - a.x) / sx, dy = (b.y - a.y) / sy;
     const double len = std::hypot(dx, dy);
-    if (len == 0) dx = 1, dy = 0; else dx /= len, dy /= len;
+    if (len == 0)
+      dx = 1, dy = 0;
+    else
+      dx /= len, dy /= len;
     const double h = std::max(width_px, 1.0) / 2;
     const double nx = -dy * h * sx, ny = dx * h * sy;
     color(c);
@@ -61,7 +65,8 @@ class GlCanvas : public Canvas {
     // Even-odd fill of any simple polygon with the stencil buffer.
     double xmin = points[0].x, xmax = xmin, ymin = points[0].y, ymax = ymin;
     for (const Point2& p : points)
-      xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x), ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+      xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x), ymin = std::min(ymin, p.y),
+      ymax = std::max(ymax, p.y);
     glClear(GL_STENCIL_BUFFER_BIT);
     glEnable(GL_STENCIL_TEST);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -103,7 +108,8 @@ class GlCanvas : public Canvas {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, img.width, img.height, 0, GL_RGB, GL_UNSIGNED_BYTE, bytes_.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, img.width, img.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 bytes_.data());
     glEnable(GL_TEXTURE_2D);
     glColor3f(1, 1, 1);
     glBegin(GL_QUADS);  // texture row 0 is the bottom row of the image, as in Image
@@ -117,7 +123,9 @@ class GlCanvas : public Canvas {
   }
 
  private:
-  static unsigned char byte(double v) { return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); }
+  static unsigned char byte(double v) {
+    return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
+  }
   static void color(Color c) { glColor3d(c.r, c.g, c.b); }
   int width_, height_;
   double x0_ = 0, y0_ = 0, x1_ = 1, y1_ = 1;
@@ -155,14 +163,18 @@ class GlutVisualizer : public Visualizer {
     interval_ = config.get<double>("interval");
     height_ = config.get<int>("height");
     if (running().exchange(true))
-      throw ConfigError("only one visualizer/glut can run at a time (GLUT has one main loop per process)", path());
+      throw ConfigError(
+          "only one visualizer/glut can run at a time (GLUT has one main loop per process)",
+          path());
     XInitThreads();  // Xlib is used from this thread (the check below) and the GLUT thread
     Display* display = XOpenDisplay(nullptr);
     if (display == nullptr) {
       running() = false;
       const char* name = std::getenv("DISPLAY");
-      throw ConfigError(std::string("visualizer/glut cannot open the X display '") + (name ? name : "") +
-                            "'; use visualizer/file to render pictures without a display", path());
+      throw ConfigError(std::string("visualizer/glut cannot open the X display '") +
+                            (name ? name : "") +
+                            "'; use visualizer/file to render pictures without a display",
+                        path());
     }
     XCloseDisplay(display);
     thread_ = std::thread([this] { loop(); });

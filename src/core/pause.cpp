@@ -10,8 +10,8 @@ namespace {
 struct Gate {
   std::mutex mutex;
   std::condition_variable changed;
-  int active = 0;   // running learning loops
-  int paused = 0;   // of which parked at a pause point
+  int active = 0;  // running learning loops
+  int paused = 0;  // of which parked at a pause point
   bool held = false;
 };
 
@@ -54,7 +54,8 @@ void park() {
 LearningScope::LearningScope() {
   Gate& g = gate();
   std::unique_lock<std::mutex> lock(g.mutex);
-  g.changed.wait(lock, [] { return pause_detail::requests().load(std::memory_order_relaxed) == 0; });
+  g.changed.wait(lock,
+                 [] { return pause_detail::requests().load(std::memory_order_relaxed) == 0; });
   ++g.active;
 }
 

@@ -1,4 +1,6 @@
 // The software rasteriser and a minimal PNG encoder/decoder (zlib for deflate and CRC).
+#include "grl/visualizations/canvas.h"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 
 #include "grl/core/errors.h"
 #include "grl/core/io.h"
-#include "grl/visualizations/canvas.h"
 
 namespace grl {
 
@@ -148,11 +149,13 @@ void RasterCanvas::image(const Image& img) {
   double ax, ay, bx, by;
   to_pixel({img.x0, img.y1}, &ax, &ay);  // top-left
   to_pixel({img.x1, img.y0}, &bx, &by);  // bottom-right
-  for (int y = std::max(0, static_cast<int>(std::floor(ay))); y < std::min(height_, static_cast<int>(std::ceil(by))); ++y) {
+  for (int y = std::max(0, static_cast<int>(std::floor(ay)));
+       y < std::min(height_, static_cast<int>(std::ceil(by))); ++y) {
     const double fy = (y + 0.5 - ay) / (by - ay);  // 0 at the top
     if (fy < 0 || fy >= 1) continue;
     const int row = std::min(img.height - 1, static_cast<int>((1 - fy) * img.height));
-    for (int x = std::max(0, static_cast<int>(std::floor(ax))); x < std::min(width_, static_cast<int>(std::ceil(bx))); ++x) {
+    for (int x = std::max(0, static_cast<int>(std::floor(ax)));
+         x < std::min(width_, static_cast<int>(std::ceil(bx))); ++x) {
       const double fx = (x + 0.5 - ax) / (bx - ax);
       if (fx < 0 || fx >= 1) continue;
       const int col = std::min(img.width - 1, static_cast<int>(fx * img.width));
@@ -178,7 +181,8 @@ void chunk(std::string* out, const char* type, const std::string& data) {
   const size_t start = out->size();
   out->append(type, 4);
   out->append(data);
-  const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(out->data() + start), static_cast<uInt>(out->size() - start));
+  const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(out->data() + start),
+                          static_cast<uInt>(out->size() - start));
   put_u32(out, static_cast<uint32_t>(crc));
 }
 
@@ -198,19 +202,22 @@ std::string encode_png(int width, int height, const std::vector<uint8_t>& rgb) {
   raw.reserve(static_cast<size_t>(height) * (width * 3 + 1));
   for (int y = 0; y < height; ++y) {
     raw.push_back(0);  // filter: none
-    raw.append(reinterpret_cast<const char*>(&rgb[static_cast<size_t>(y) * width * 3]), static_cast<size_t>(width) * 3);
+    raw.append(reinterpret_cast<const char*>(&rgb[static_cast<size_t>(y) * width * 3]),
+               static_cast<size_t>(width) * 3);
   }
   uLongf size = compressBound(static_cast<uLong>(raw.size()));
   std::string z(size, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(raw.data()),
-                static_cast<uLong>(raw.size()), 6) != Z_OK)
+  if (compress2(reinterpret_cast<Bytef*>(z.data()), &size,
+                reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()),
+                6) != Z_OK)
     throw Error("PNG compression failed");
   z.resize(size);
   std::string out(kSignature, 8);
   std::string ihdr;
   put_u32(&ihdr, static_cast<uint32_t>(width));
   put_u32(&ihdr, static_cast<uint32_t>(height));
-  ihdr += std::string("\x08\x02\x00\x00\x00", 5);  // 8 bits, RGB, deflate, no filter set, no interlace
+  ihdr +=
+      std::string("\x08\x02\x00\x00\x00", 5);  // 8 bits, RGB, deflate, no filter set, no interlace
   chunk(&out, "IHDR", ihdr);
   chunk(&out, "IDAT", z);
   chunk(&out, "IEND", "");
@@ -245,8 +252,9 @@ bool decode_png(const std::string& data, int* width, int* height, std::vector<ui
   const size_t stride = static_cast<size_t>(w) * channels;
   uLongf size = static_cast<uLongf>((stride + 1) * h);
   std::string raw(size, '\0');
-  if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &size, reinterpret_cast<const Bytef*>(z.data()),
-                 static_cast<uLong>(z.size())) != Z_OK || size != raw.size())
+  if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &size,
+                 reinterpret_cast<const Bytef*>(z.data()), static_cast<uLong>(z.size())) != Z_OK ||
+      size != raw.size())
     return false;
   std::vector<uint8_t> cur(stride), prev(stride, 0);
   rgb->assign(static_cast<size_t>(w) * h * 3, 0);
@@ -259,21 +267,32 @@ bool decode_png(const std::string& data, int* width, int* height, std::vector<ui
       const int c = i >= static_cast<size_t>(channels) ? prev[i - channels] : 0;
       int pred = 0;
       switch (filter) {
-        case 0: pred = 0; break;
-        case 1: pred = a; break;
-        case 2: pred = b; break;
-        case 3: pred = (a + b) / 2; break;
+        case 0:
+          pred = 0;
+          break;
+        case 1:
+          pred = a;
+          break;
+        case 2:
+          pred = b;
+          break;
+        case 3:
+          pred = (a + b) / 2;
+          break;
         case 4: {
           const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
           pred = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
           break;
         }
-        default: return false;
+        default:
+          return false;
       }
       cur[i] = static_cast<uint8_t>(x + pred);
     }
     for (int x = 0; x < w; ++x)
-      for (int k = 0; k < 3; ++k) (*rgb)[(static_cast<size_t>(y) * w + x) * 3 + k] = cur[static_cast<size_t>(x) * channels + k];
+      for (int k = 0; k < 3; ++k)
+        (*rgb)[(static_cast<size_t>(y) * w + x) * 3 + k] =
+            cur[static_cast<size_t>(x) * channels + k];
     std::swap(cur, prev);
   }
   *width = w;

@@ -16,7 +16,8 @@ using namespace colors;
 // entries has been published.
 class StateVisualization : public Visualization {
  public:
-  static void request(const std::string& role, ConfigurationRequest* config, const std::string& what) {
+  static void request(const std::string& role, ConfigurationRequest* config,
+                      const std::string& what) {
     config->push_back(CRP::Obj("state", "signal/vector", what + " state to visualize"));
   }
 
@@ -158,7 +159,8 @@ class CompassWalkerVisualization : public StateVisualization {
     const Point2 swing{hip.x + std::sin(s[0] - s[1]), hip.y - std::cos(s[0] - s[1])};
     c.view_fit(hip.x - 1.8, -0.4, hip.x + 1.8, 1.6);
     c.rectangle({hip.x - 3, -0.4}, {hip.x + 3, 0}, kLightGrey);
-    for (double x = std::floor(hip.x - 3); x <= hip.x + 3; x += 0.5) c.line({x, 0}, {x, -0.08}, kGrey, 1);
+    for (double x = std::floor(hip.x - 3); x <= hip.x + 3; x += 0.5)
+      c.line({x, 0}, {x, -0.08}, kGrey, 1);
     c.line(hip, foot, kBlue, 0.02 * c.height());
     c.line(hip, swing, kGreen, 0.02 * c.height());
     c.circle(hip, 0.07, kRed);
@@ -184,7 +186,7 @@ class Flyer2dVisualization : public StateVisualization {
     c.view_fit(-1.1, -1.1, 1.1, 1.1);
     c.frame({-1, -1}, {1, 1}, kBlack, 2);
     if (obstacle_) c.rectangle({-0.4, -0.3}, {0.1, -0.2}, kGrey);
-    c.circle({0, 0}, 0.02, kGreen);  // regulator goal
+    c.circle({0, 0}, 0.02, kGreen);                         // regulator goal
     const double ax = std::cos(s[2]), ay = std::sin(s[2]);  // body axis
     const Point2 left{s[0] - 0.1 * ax, s[1] - 0.1 * ay}, right{s[0] + 0.1 * ax, s[1] + 0.1 * ay};
     c.line(left, right, kBlue, 0.015 * c.height());
@@ -257,7 +259,8 @@ class SwimmerVisualization : public StateVisualization {
     for (Point2& p : points_) {
       p.x += s[0] - mx;
       p.y += s[1] - my;
-      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+      y1 = std::max(y1, p.y);
     }
     c.view_fit(x0 - 1, y0 - 1, x1 + 1, y1 + 1);
     c.circle({0, 0}, 0.3, kGreen);
@@ -310,25 +313,36 @@ class WindyVisualization : public StateVisualization {
       c.rectangle({static_cast<double>(x), 0}, {x + 1.0, 7}, {shade, shade, 1});
     }
     c.rectangle({7, 3}, {8, 4}, {0.6, 0.9, 0.6});
-    for (int x = 0; x <= 10; ++x) c.line({static_cast<double>(x), 0}, {static_cast<double>(x), 7}, kGrey, 1);
-    for (int y = 0; y <= 7; ++y) c.line({0, static_cast<double>(y)}, {10, static_cast<double>(y)}, kGrey, 1);
-    const double x = std::clamp(std::round(s[0]), 0.0, 9.0), y = std::clamp(std::round(s[1]), 0.0, 6.0);
+    for (int x = 0; x <= 10; ++x)
+      c.line({static_cast<double>(x), 0}, {static_cast<double>(x), 7}, kGrey, 1);
+    for (int y = 0; y <= 7; ++y)
+      c.line({0, static_cast<double>(y)}, {10, static_cast<double>(y)}, kGrey, 1);
+    const double x = std::clamp(std::round(s[0]), 0.0, 9.0),
+                 y = std::clamp(std::round(s[1]), 0.0, 6.0);
     c.circle({x + 0.5, y + 0.5}, 0.35, kRed);
   }
 };
 
-GRL_REGISTER_TYPE(Detaching<PendulumVisualization>, "visualization/pendulum", "Pendulum visualization");
-GRL_REGISTER_TYPE(Detaching<CartPoleVisualization>, "visualization/cart_pole", "Cart-pole visualization");
+GRL_REGISTER_TYPE(Detaching<PendulumVisualization>, "visualization/pendulum",
+                  "Pendulum visualization");
+GRL_REGISTER_TYPE(Detaching<CartPoleVisualization>, "visualization/cart_pole",
+                  "Cart-pole visualization");
 GRL_REGISTER_TYPE(Detaching<CartDoublePoleVisualization>, "visualization/cart_double_pole",
                   "Cart-double-pole visualization");
-GRL_REGISTER_TYPE(Detaching<AcrobotVisualization>, "visualization/acrobot", "Acrobot visualization");
+GRL_REGISTER_TYPE(Detaching<AcrobotVisualization>, "visualization/acrobot",
+                  "Acrobot visualization");
 GRL_REGISTER_TYPE(Detaching<CompassWalkerVisualization>, "visualization/compass_walker",
                   "Compass walker visualization");
-GRL_REGISTER_TYPE(Detaching<Flyer2dVisualization>, "visualization/flyer2d", "2D flyer visualization");
-GRL_REGISTER_TYPE(Detaching<PinballVisualization>, "visualization/pinball", "Pinball visualization");
-GRL_REGISTER_TYPE(Detaching<SwimmerVisualization>, "visualization/swimmer", "Swimmer visualization");
-GRL_REGISTER_TYPE(Detaching<TlmVisualization>, "visualization/tlm", "Two-link manipulator visualization");
-GRL_REGISTER_TYPE(Detaching<WindyVisualization>, "visualization/windy", "Windy gridworld visualization");
+GRL_REGISTER_TYPE(Detaching<Flyer2dVisualization>, "visualization/flyer2d",
+                  "2D flyer visualization");
+GRL_REGISTER_TYPE(Detaching<PinballVisualization>, "visualization/pinball",
+                  "Pinball visualization");
+GRL_REGISTER_TYPE(Detaching<SwimmerVisualization>, "visualization/swimmer",
+                  "Swimmer visualization");
+GRL_REGISTER_TYPE(Detaching<TlmVisualization>, "visualization/tlm",
+                  "Two-link manipulator visualization");
+GRL_REGISTER_TYPE(Detaching<WindyVisualization>, "visualization/windy",
+                  "Windy gridworld visualization");
 
 }  // namespace
 }  // namespace grl

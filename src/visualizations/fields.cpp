@@ -37,11 +37,13 @@ Vector vec2(double a, double b) {
 // The two shown dimensions, checked against the input size.
 void check_dims(const Vector& dims, Eigen::Index inputs, const std::string& path) {
   if (dims.size() != 2)
-    throw ConfigError("field_dims must name exactly 2 dimensions, found " + text::format_vector(dims), path);
+    throw ConfigError(
+        "field_dims must name exactly 2 dimensions, found " + text::format_vector(dims), path);
   for (Eigen::Index i = 0; i < 2; ++i) {
     if (dims[i] < 0 || dims[i] >= static_cast<double>(inputs) || dims[i] != std::floor(dims[i]))
-      throw ConfigError("field_dims entry " + text::format_double(dims[i]) + " is not an input dimension (0.." +
-                            std::to_string(inputs - 1) + ")", path);
+      throw ConfigError("field_dims entry " + text::format_double(dims[i]) +
+                            " is not an input dimension (0.." + std::to_string(inputs - 1) + ")",
+                        path);
   }
 }
 
@@ -67,7 +69,8 @@ Image colour_map(const std::vector<double>& values, int width, int height, doubl
 class GridVisualization : public Visualization {
  public:
   static void request_state(ConfigurationRequest* config) {
-    config->push_back(CRP::Obj("state", "signal/vector", "Optional current state to overlay").optional());
+    config->push_back(
+        CRP::Obj("state", "signal/vector", "Optional current state to overlay").optional());
   }
 
   void configure(Configuration& config) override {
@@ -76,7 +79,8 @@ class GridVisualization : public Visualization {
     max_ = config.get<Vector>("input_max");
     if (min_.size() != max_.size() || min_.size() < 2)
       throw ConfigError("input_min and input_max must have the same size (at least 2), found " +
-                            text::format_vector(min_) + " and " + text::format_vector(max_), path());
+                            text::format_vector(min_) + " and " + text::format_vector(max_),
+                        path());
     check_dims(dims_, min_.size(), path());
     state_signal_ = config.object<VectorSignal>("state");
     dx_ = static_cast<int>(dims_[0]);
@@ -85,7 +89,8 @@ class GridVisualization : public Visualization {
 
  protected:
   // Values of the grid (row-major, row 0 at the lowest y) at the given resolution.
-  virtual void compute(int resolution_points, std::vector<double>* values, int* width, int* height) = 0;
+  virtual void compute(int resolution_points, std::vector<double>* values, int* width,
+                       int* height) = 0;
   virtual int points() const = 0;
   virtual int savepoints() const { return points(); }
   virtual double delay() const { return 0.5; }
@@ -139,8 +144,9 @@ class GridVisualization : public Visualization {
       os << '\n';
     }
     write_file_atomically(base + ".txt", os.str());
-    log::info(path(), "saved " + std::to_string(w) + "x" + std::to_string(h) + " field to " + base + ".png and " +
-                          base + ".txt (values " + text::format_double(lo) + " to " + text::format_double(hi) + ")");
+    log::info(path(), "saved " + std::to_string(w) + "x" + std::to_string(h) + " field to " + base +
+                          ".png and " + base + ".txt (values " + text::format_double(lo) + " to " +
+                          text::format_double(hi) + ")");
   }
 
   Vector dims_, min_, max_;
@@ -159,13 +165,20 @@ class FieldVisualization : public GridVisualization {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Vec("field_dims", "Dimensions to visualize", vec2(0, 1)).online());
-    config->push_back(CRP::Vec("input_min", "vector.observation_min", "Lower input dimension limit", Vector()).system());
-    config->push_back(CRP::Vec("input_max", "vector.observation_max", "Upper input dimension limit", Vector()).system());
+    config->push_back(
+        CRP::Vec("input_min", "vector.observation_min", "Lower input dimension limit", Vector())
+            .system());
+    config->push_back(
+        CRP::Vec("input_max", "vector.observation_max", "Upper input dimension limit", Vector())
+            .system());
     config->push_back(CRP::Int("points", "Number of points to evaluate", 4096).min(1));
-    config->push_back(CRP::Int("savepoints", "Number of points to evaluate when saving to file ('s')", 1048576).min(1));
+    config->push_back(
+        CRP::Int("savepoints", "Number of points to evaluate when saving to file ('s')", 1048576)
+            .min(1));
     request_state(config);
     config->push_back(CRP::Str("projection", "Method of projecting values onto 2d space", "mean")
-                          .options({"mean", "min", "max"}).online());
+                          .options({"mean", "min", "max"})
+                          .online());
   }
 
   void configure(Configuration& config) override {
@@ -185,7 +198,8 @@ class FieldVisualization : public GridVisualization {
       dy_ = static_cast<int>(d[1]);
       computed_ = false;
     }
-    if (config.has("projection")) projection_ = config.get<std::string>("projection"), computed_ = false;
+    if (config.has("projection"))
+      projection_ = config.get<std::string>("projection"), computed_ = false;
   }
 
   // Points per dimension for a budget of `points` over d dimensions.
@@ -212,7 +226,8 @@ class FieldVisualization : public GridVisualization {
     std::vector<int> idx(static_cast<size_t>(d), 0);
     x_.resize(d);
     while (true) {
-      for (Eigen::Index k = 0; k < d; ++k) x_[k] = min_[k] + (idx[k] + 0.5) / n * (max_[k] - min_[k]);
+      for (Eigen::Index k = 0; k < d; ++k)
+        x_[k] = min_[k] + (idx[k] + 0.5) / n * (max_[k] - min_[k]);
       const double v = value(x_);
       double& cell = (*values)[static_cast<size_t>(idx[dy_]) * n + idx[dx_]];
       if (mode == 0) cell += v, ++count[static_cast<size_t>(idx[dy_]) * n + idx[dx_]];
@@ -292,8 +307,10 @@ class ValueFieldVisualization : public FieldVisualization {
   static void request(const std::string& role, ConfigurationRequest* config) {
     FieldVisualization::request(role, config);
     config->push_back(CRP::Int("output_dim", "Output dimension to visualize", 0));
-    config->push_back(CRP::Obj("projector", "projector.observation", "Projects inputs onto representation space"));
-    config->push_back(CRP::Obj("representation", "representation.value/state", "Value representation"));
+    config->push_back(CRP::Obj("projector", "projector.observation",
+                               "Projects inputs onto representation space"));
+    config->push_back(
+        CRP::Obj("representation", "representation.value/state", "Value representation"));
   }
   void configure(Configuration& config) override {
     FieldVisualization::configure(config);
@@ -324,14 +341,21 @@ class SliceVisualization : public GridVisualization {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Vec("field_dims", "Dimensions to visualize", vec2(0, 1)).online());
-    config->push_back(CRP::Vec("input_min", "vector.observation_min", "Lower input dimension limit", Vector()).system());
-    config->push_back(CRP::Vec("input_max", "vector.observation_max", "Upper input dimension limit", Vector()).system());
-    config->push_back(CRP::Vec("operating_point", "Fixed values for non-visualized dimensions", Vector()).online());
+    config->push_back(
+        CRP::Vec("input_min", "vector.observation_min", "Lower input dimension limit", Vector())
+            .system());
+    config->push_back(
+        CRP::Vec("input_max", "vector.observation_max", "Upper input dimension limit", Vector())
+            .system());
+    config->push_back(
+        CRP::Vec("operating_point", "Fixed values for non-visualized dimensions", Vector())
+            .online());
     config->push_back(CRP::Int("output_dim", "Output dimension to visualize", 0));
     config->push_back(CRP::Int("points", "Number of points to evaluate", 4096).min(1));
     config->push_back(CRP::Double("delay", "Seconds between updates of the slice", 0.5).min(0));
     request_state(config);
-    config->push_back(CRP::Obj("action", "signal/vector", "Optional current action to overlay").optional());
+    config->push_back(
+        CRP::Obj("action", "signal/vector", "Optional current action to overlay").optional());
     config->push_back(CRP::Obj("mapping", "mapping", "Mapping to visualize"));
   }
 
@@ -340,8 +364,10 @@ class SliceVisualization : public GridVisualization {
     operating_point_ = config.get<Vector>("operating_point");
     if (operating_point_.size() == 0) operating_point_ = (min_ + max_) / 2;
     if (operating_point_.size() != min_.size())
-      throw ConfigError("operating_point must have " + std::to_string(min_.size()) + " entries (as input_min), found " +
-                            text::format_vector(operating_point_), path());
+      throw ConfigError("operating_point must have " + std::to_string(min_.size()) +
+                            " entries (as input_min), found " +
+                            text::format_vector(operating_point_),
+                        path());
     output_dim_ = config.get<int>("output_dim");
     points_ = config.get<int>("points");
     delay_ = config.get<double>("delay");
@@ -382,7 +408,8 @@ class SliceVisualization : public GridVisualization {
       for (int i = 0; i < n; ++i) {
         x_[dx_] = min_[dx_] + (i + 0.5) / n * (max_[dx_] - min_[dx_]);
         mapping_->read(x_, &out_);
-        (*values)[static_cast<size_t>(j) * n + i] = output_dim_ < out_.size() ? out_[output_dim_] : kNaN;
+        (*values)[static_cast<size_t>(j) * n + i] =
+            output_dim_ < out_.size() ? out_[output_dim_] : kNaN;
       }
     }
   }
@@ -410,8 +437,8 @@ class SliceVisualization : public GridVisualization {
 };
 
 // Averages samples (x, y, value) into a points x points texture; empty cells stay NaN (grey).
-void splat(const std::vector<Point2>& at, const std::vector<double>& v, int n, double x0, double y0, double x1,
-           double y1, std::vector<double>* values) {
+void splat(const std::vector<Point2>& at, const std::vector<double>& v, int n, double x0, double y0,
+           double x1, double y1, std::vector<double>* values) {
   values->assign(static_cast<size_t>(n) * n, 0.0);
   std::vector<int> count(values->size(), 0);
   for (size_t s = 0; s < at.size(); ++s) {
@@ -421,7 +448,8 @@ void splat(const std::vector<Point2>& at, const std::vector<double>& v, int n, d
     (*values)[static_cast<size_t>(j) * n + i] += v[s];
     ++count[static_cast<size_t>(j) * n + i];
   }
-  for (size_t i = 0; i < values->size(); ++i) (*values)[i] = count[i] ? (*values)[i] / count[i] : kNaN;
+  for (size_t i = 0; i < values->size(); ++i)
+    (*values)[i] = count[i] ? (*values)[i] / count[i] : kNaN;
 }
 
 // Z.11: the stored samples of a projector/sample store, at their inputs' shown dimensions,
@@ -430,11 +458,16 @@ class SampleVisualization : public GridVisualization {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Vec("field_dims", "Dimensions to visualize", vec2(0, 1)));
-    config->push_back(CRP::Vec("field_min", "vector.observation_min", "Lower visualization dimension limit", Vector()).system());
-    config->push_back(CRP::Vec("field_max", "vector.observation_max", "Upper visualization dimension limit", Vector()).system());
+    config->push_back(CRP::Vec("field_min", "vector.observation_min",
+                               "Lower visualization dimension limit", Vector())
+                          .system());
+    config->push_back(CRP::Vec("field_max", "vector.observation_max",
+                               "Upper visualization dimension limit", Vector())
+                          .system());
     config->push_back(CRP::Int("output_dim", "Output dimension to visualize", 0));
     config->push_back(CRP::Int("points", "Texture size", 64).min(2));
-    config->push_back(CRP::Obj("projector", "projector/sample", "Sample projector whose store to visualize"));
+    config->push_back(
+        CRP::Obj("projector", "projector/sample", "Sample projector whose store to visualize"));
   }
 
   void configure(Configuration& config) override {
@@ -443,7 +476,8 @@ class SampleVisualization : public GridVisualization {
     max_ = config.get<Vector>("field_max");
     if (min_.size() != max_.size() || min_.size() < 2)
       throw ConfigError("field_min and field_max must have the same size (at least 2), found " +
-                            text::format_vector(min_) + " and " + text::format_vector(max_), path());
+                            text::format_vector(min_) + " and " + text::format_vector(max_),
+                        path());
     check_dims(dims_, min_.size(), path());
     dx_ = static_cast<int>(dims_[0]);
     dy_ = static_cast<int>(dims_[1]);
@@ -482,12 +516,18 @@ class RandomSampleVisualization : public GridVisualization {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Vec("field_dims", "Dimensions to visualize", vec2(0, 1)));
-    config->push_back(CRP::Vec("input_min", "vector.observation_min", "Lower input dimension limit", Vector()).system());
-    config->push_back(CRP::Vec("input_max", "vector.observation_max", "Upper input dimension limit", Vector()).system());
+    config->push_back(
+        CRP::Vec("input_min", "vector.observation_min", "Lower input dimension limit", Vector())
+            .system());
+    config->push_back(
+        CRP::Vec("input_max", "vector.observation_max", "Upper input dimension limit", Vector())
+            .system());
     config->push_back(CRP::Int("output_dim", "Output dimension to visualize", 0));
     config->push_back(CRP::Int("points", "Texture size", 64).min(2));
-    config->push_back(CRP::Obj("projector", "projector.observation", "Projects inputs onto representation space"));
-    config->push_back(CRP::Obj("representation", "representation.value/state", "Value representation"));
+    config->push_back(CRP::Obj("projector", "projector.observation",
+                               "Projects inputs onto representation space"));
+    config->push_back(
+        CRP::Obj("representation", "representation.value/state", "Value representation"));
   }
 
   void configure(Configuration& config) override {
@@ -533,10 +573,12 @@ GRL_REGISTER_TYPE(Detaching<MappingFieldVisualization>, "visualization/field/map
 GRL_REGISTER_TYPE(Detaching<PolicyValueFieldVisualization>, "visualization/field/policy/value",
                   "Visualizes the value of a policy over a field of states");
 GRL_REGISTER_TYPE(Detaching<ValueFieldVisualization>, "visualization/field/value",
-                  "Visualizes an approximation over a field of states", "visualization/value_function",
-                  "visualization/field/value_function");
-GRL_REGISTER_TYPE(Detaching<SliceVisualization>, "visualization/slice", "Visualizes a slice from a mapping");
-GRL_REGISTER_TYPE(Detaching<SampleVisualization>, "visualization/sample", "Visualizes a sample-based approximation");
+                  "Visualizes an approximation over a field of states",
+                  "visualization/value_function", "visualization/field/value_function");
+GRL_REGISTER_TYPE(Detaching<SliceVisualization>, "visualization/slice",
+                  "Visualizes a slice from a mapping");
+GRL_REGISTER_TYPE(Detaching<SampleVisualization>, "visualization/sample",
+                  "Visualizes a sample-based approximation");
 GRL_REGISTER_TYPE(Detaching<RandomSampleVisualization>, "visualization/sample/random",
                   "Visualizes an approximation over randomly sampled states");
 

@@ -13,18 +13,22 @@
 namespace grl {
 namespace {
 
-const Color kSeries[] = {{0.1, 0.2, 0.85}, {0.85, 0.1, 0.1}, {0.1, 0.6, 0.1},
-                         {0.95, 0.55, 0.1}, {0.5, 0.1, 0.7}, {0.1, 0.6, 0.7}};
+const Color kSeries[] = {{0.1, 0.2, 0.85},  {0.85, 0.1, 0.1}, {0.1, 0.6, 0.1},
+                         {0.95, 0.55, 0.1}, {0.5, 0.1, 0.7},  {0.1, 0.6, 0.7}};
 
 // Checks input_dims against input_min/input_max: one limit per shown dimension.
-void check_limits(const Vector& dims, const Vector& min, const Vector& max, const std::string& path) {
+void check_limits(const Vector& dims, const Vector& min, const Vector& max,
+                  const std::string& path) {
   if (dims.size() == 0) throw ConfigError("input_dims is empty; name at least one dimension", path);
   if (min.size() != dims.size() || max.size() != dims.size())
-    throw ConfigError("input_min and input_max need one entry per input_dims entry (" + std::to_string(dims.size()) +
-                          "), found " + text::format_vector(min) + " and " + text::format_vector(max), path);
+    throw ConfigError("input_min and input_max need one entry per input_dims entry (" +
+                          std::to_string(dims.size()) + "), found " + text::format_vector(min) +
+                          " and " + text::format_vector(max),
+                      path);
   for (Eigen::Index i = 0; i < dims.size(); ++i)
     if (dims[i] < 0 || dims[i] != std::floor(dims[i]))
-      throw ConfigError("input_dims entry " + text::format_double(dims[i]) + " is not a dimension index", path);
+      throw ConfigError(
+          "input_dims entry " + text::format_double(dims[i]) + " is not a dimension index", path);
 }
 
 double normalised(double v, double lo, double hi) { return hi > lo ? (v - lo) / (hi - lo) : 0.5; }
@@ -37,7 +41,8 @@ class StateVisualization : public Visualization {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Vec("input_dims", "Input dimensions to visualize", Vector::Zero(1)));
-    config->push_back(CRP::Vec("input_min", "Lower input dimension limit", Vector::Constant(1, -1)));
+    config->push_back(
+        CRP::Vec("input_min", "Lower input dimension limit", Vector::Constant(1, -1)));
     config->push_back(CRP::Vec("input_max", "Upper input dimension limit", Vector::Constant(1, 1)));
     config->push_back(CRP::Int("memory", "Number of data points to draw", 256).min(2));
     config->push_back(CRP::Obj("state", "signal/vector", "State to visualize"));
@@ -53,7 +58,8 @@ class StateVisualization : public Visualization {
     history_.assign(static_cast<size_t>(dims_.size()), std::vector<double>(memory_, kNaN));
     sampler_ = std::thread([this] {
       std::unique_lock<std::mutex> lock(sample_mutex_);
-      while (!wake_.wait_for(lock, std::chrono::milliseconds(10), [this] { return stop_; })) sample();
+      while (!wake_.wait_for(lock, std::chrono::milliseconds(10), [this] { return stop_; }))
+        sample();
     });
     attach();
   }
@@ -71,7 +77,6 @@ class StateVisualization : public Visualization {
   double aspect() const override { return 2; }
 
  protected:
-
   void update() override {
     std::lock_guard<std::mutex> lock(sample_mutex_);
     sample();
@@ -130,8 +135,10 @@ class StateVisualization : public Visualization {
 class TrajectoryVisualization : public Visualization {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Vec("input_dims", "Input dimensions to visualize", Vector::LinSpaced(2, 0, 1)));
-    config->push_back(CRP::Vec("input_min", "Lower input dimension limit", Vector::Constant(2, -1)));
+    config->push_back(
+        CRP::Vec("input_dims", "Input dimensions to visualize", Vector::LinSpaced(2, 0, 1)));
+    config->push_back(
+        CRP::Vec("input_min", "Lower input dimension limit", Vector::Constant(2, -1)));
     config->push_back(CRP::Vec("input_max", "Upper input dimension limit", Vector::Constant(2, 1)));
     config->push_back(CRP::Obj("trajectory", "signal/matrix", "Trajectory to visualize"));
   }
@@ -186,7 +193,8 @@ class TrajectoryVisualization : public Visualization {
 };
 
 GRL_REGISTER_TYPE(Detaching<StateVisualization>, "visualization/state", "Plots state values");
-GRL_REGISTER_TYPE(Detaching<TrajectoryVisualization>, "visualization/trajectory", "Plots trajectories");
+GRL_REGISTER_TYPE(Detaching<TrajectoryVisualization>, "visualization/trajectory",
+                  "Plots trajectories");
 
 }  // namespace
 }  // namespace grl

@@ -34,8 +34,10 @@ void Visualization::attach() {
   Hub& h = hub();
   std::lock_guard<std::mutex> lock(h.mutex);
   if (h.visualizers == 0) {
-    throw ConfigError(type_name() + " requires a configured visualizer to run (define e.g. "
-                      "'visualizer: {type: visualizer/file}' before it)", path());
+    throw ConfigError(type_name() +
+                          " requires a configured visualizer to run (define e.g. "
+                          "'visualizer: {type: visualizer/file}' before it)",
+                      path());
   }
   if (!attached_) h.list.push_back(this);
   attached_ = true;

@@ -18,12 +18,19 @@ namespace {
 class FileVisualizer : public Visualizer {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Str("output", "Directory of the pictures (<title>.png per visualization)", "visualizations"));
-    config->push_back(CRP::Double("interval", "Seconds between pictures (0 = only when learning ends)", 1.0).min(0));
-    config->push_back(CRP::Int("height", "Picture height in pixels (the width follows the visualization's aspect)", 400)
-                          .range(16, 8192));
-    config->push_back(CRP::Int("frames", "Number the pictures (<title>-000001.png, ...) instead of overwriting one", 0)
-                          .range(0, 1));
+    config->push_back(CRP::Str(
+        "output", "Directory of the pictures (<title>.png per visualization)", "visualizations"));
+    config->push_back(
+        CRP::Double("interval", "Seconds between pictures (0 = only when learning ends)", 1.0)
+            .min(0));
+    config->push_back(
+        CRP::Int("height",
+                 "Picture height in pixels (the width follows the visualization's aspect)", 400)
+            .range(16, 8192));
+    config->push_back(
+        CRP::Int("frames",
+                 "Number the pictures (<title>-000001.png, ...) instead of overwriting one", 0)
+            .range(0, 1));
   }
 
   void configure(Configuration& config) override {
@@ -33,7 +40,9 @@ class FileVisualizer : public Visualizer {
     frames_ = config.get<int>("frames") != 0;
     std::error_code ec;
     if (!output_.empty()) std::filesystem::create_directories(output_, ec);
-    if (ec) throw ConfigError("cannot create output directory '" + output_ + "': " + ec.message(), path());
+    if (ec)
+      throw ConfigError("cannot create output directory '" + output_ + "': " + ec.message(),
+                        path());
     hook_ = add_learning_end_hook([this] { render_all(true); });
     if (interval_ > 0) thread_ = std::thread([this] { loop(); });
   }
@@ -51,7 +60,8 @@ class FileVisualizer : public Visualizer {
  private:
   void loop() {
     std::unique_lock<std::mutex> lock(mutex_);
-    while (!wake_.wait_for(lock, std::chrono::duration<double>(interval_), [this] { return stop_; })) {
+    while (
+        !wake_.wait_for(lock, std::chrono::duration<double>(interval_), [this] { return stop_; })) {
       lock.unlock();
       render_all(false);
       lock.lock();
@@ -88,7 +98,8 @@ class FileVisualizer : public Visualizer {
   std::thread thread_;
 };
 
-GRL_REGISTER_TYPE(FileVisualizer, "visualizer/file", "Visualizer writing PNG pictures of every visualization");
+GRL_REGISTER_TYPE(FileVisualizer, "visualizer/file",
+                  "Visualizer writing PNG pictures of every visualization");
 
 }  // namespace
 }  // namespace grl

@@ -24,9 +24,11 @@ void write_runs(const std::string& base, int trials) {
   const double offset[3] = {-10, 0, 10};
   for (int r = 0; r < 3; ++r) {
     std::ofstream f(base + "-" + std::to_string(r) + ".txt");
-    f << "#          Trial           Steps  Episode reward    Episode time        Reward/s       Wall time\n";
+    f << "#          Trial           Steps  Episode reward    Episode time        Reward/s       "
+         "Wall time\n";
     for (int t = 0; t < trials - r; ++t)  // runs of different length: cut to the shortest
-      f << t << ' ' << 100 * (t + 1) << ' ' << -1000 + 40 * t + offset[r] << " 3 " << (-1000 + 40 * t) / 3.0 << " 0.1\n";
+      f << t << ' ' << 100 * (t + 1) << ' ' << -1000 + 40 * t + offset[r] << " 3 "
+        << (-1000 + 40 * t) / 3.0 << " 0.1\n";
   }
 }
 
@@ -48,7 +50,10 @@ TEST(Grlp, MeanAndConfidenceBandOverRuns) {
   const std::string dir = temp_dir("grlp");
   write_runs(dir + "/exp", 12);
   std::string out;
-  ASSERT_EQ(run_command(source_path("scripts/grlp") + " --table " + quoted(dir + "/exp") + " 2>/dev/null", &out), 0)
+  ASSERT_EQ(
+      run_command(source_path("scripts/grlp") + " --table " + quoted(dir + "/exp") + " 2>/dev/null",
+                  &out),
+      0)
       << out;
   EXPECT_NE(out.find("# x mean low high (runs: 3)"), std::string::npos) << out;
   const auto rows = table(out);
@@ -76,17 +81,18 @@ TEST(Grlp, StepsAxisAndSingleRun) {
   const std::string dir = temp_dir("grlp_steps");
   write_runs(dir + "/exp", 5);
   std::string out;
-  ASSERT_EQ(run_command(source_path("scripts/grlp") + " --table --x steps --y reward_per_second -o " +
-                            quoted(dir + "/one.svg") + " " + quoted(dir + "/exp-1.txt") + " 2>/dev/null",
-                        &out),
-            0)
+  ASSERT_EQ(
+      run_command(source_path("scripts/grlp") + " --table --x steps --y reward_per_second -o " +
+                      quoted(dir + "/one.svg") + " " + quoted(dir + "/exp-1.txt") + " 2>/dev/null",
+                  &out),
+      0)
       << out;
   const auto rows = table(out);
   ASSERT_EQ(rows.size(), 4u);
   for (size_t t = 0; t < rows.size(); ++t) {
     EXPECT_EQ(rows[t][0], 100.0 * (t + 1));
     EXPECT_NEAR(rows[t][1], (-1000 + 40.0 * t) / 3, 1e-3);  // the file has 6 digits
-    EXPECT_EQ(rows[t][2], rows[t][1]);  // one run: no band
+    EXPECT_EQ(rows[t][2], rows[t][1]);                      // one run: no band
   }
   EXPECT_NE(read_file(dir + "/one.svg").find("<svg"), std::string::npos);
   EXPECT_EQ(read_file(dir + "/one.png"), "");
@@ -98,7 +104,8 @@ TEST(Grlp, BadInputsAreNamed) {
   std::ofstream(dir + "/bad-0.txt") << "# header\n1 2 three 4 5 6\n";
   std::string out;
   EXPECT_NE(run_command(source_path("scripts/grlp") + " " + quoted(dir + "/bad-0.txt"), &out), 0);
-  EXPECT_NE(out.find("bad-0.txt:2: expected numbers, found '1 2 three 4 5 6'"), std::string::npos) << out;
+  EXPECT_NE(out.find("bad-0.txt:2: expected numbers, found '1 2 three 4 5 6'"), std::string::npos)
+      << out;
   EXPECT_NE(run_command(source_path("scripts/grlp") + " " + quoted(dir + "/missing"), &out), 0);
   EXPECT_NE(out.find("is neither a file nor the base name"), std::string::npos) << out;
 }

@@ -1,7 +1,7 @@
 // The software rasteriser and the PNG encoder.
-#include <gtest/gtest.h>
-
 #include "grl/visualizations/canvas.h"
+
+#include <gtest/gtest.h>
 
 namespace grl::testing {
 namespace {
@@ -52,9 +52,9 @@ TEST(Canvas, NonConvexPolygonsFillByTheEvenOddRule) {
   c.clear(colors::kWhite);
   // An L: the notch (upper right) stays empty.
   c.polygon({{0, 0}, {10, 0}, {10, 5}, {5, 5}, {5, 10}, {0, 10}}, colors::kBlack);
-  EXPECT_TRUE(is(c.pixel(2, 2), 0, 0, 0));   // upper left (y = 7.5)
+  EXPECT_TRUE(is(c.pixel(2, 2), 0, 0, 0));        // upper left (y = 7.5)
   EXPECT_TRUE(is(c.pixel(7, 2), 255, 255, 255));  // the notch
-  EXPECT_TRUE(is(c.pixel(7, 7), 0, 0, 0));   // lower right
+  EXPECT_TRUE(is(c.pixel(7, 7), 0, 0, 0));        // lower right
 }
 
 TEST(Canvas, ImagesMapRowZeroToTheBottom) {

@@ -1,5 +1,7 @@
 // Visualizations rendered headless: environment geometry, field statistics of known functions,
 // the visualizer requirement, and that drawing never changes learning results.
+#include "grl/visualizations/visualization.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -9,7 +11,6 @@
 #include "grl/core/pause.h"
 #include "grl/policies/policy.h"
 #include "grl/signals/signal.h"
-#include "grl/visualizations/visualization.h"
 #include "support/test_util.h"
 
 namespace grl::testing {
@@ -19,9 +20,12 @@ namespace {
 class FunctionMapping : public Mapping {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
-    config->push_back(CRP::Str("function", "Which function", "x0").options({"x0", "x0-x1", "x0*x2", "x1"}));
+    config->push_back(
+        CRP::Str("function", "Which function", "x0").options({"x0", "x0-x1", "x0*x2", "x1"}));
   }
-  void configure(Configuration& config) override { function_ = config.get<std::string>("function"); }
+  void configure(Configuration& config) override {
+    function_ = config.get<std::string>("function");
+  }
   double read(const Vector& x, Vector* out) override {
     out->resize(1);
     if (function_ == "x0") (*out)[0] = x[0];
@@ -36,7 +40,9 @@ class FunctionMapping : public Mapping {
 };
 GRL_REGISTER_TYPE(FunctionMapping, "mapping/test/function", "Known functions (test only)");
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 struct Mean {
   double r = 0, g = 0, b = 0;
@@ -66,7 +72,8 @@ TEST(Visualizations, NeedAVisualizerConfiguredBeforeThem) {
   const std::string e = build_error(
       "s: {type: signal/vector}\n"
       "visualization: {type: visualization/pendulum, state: s}\n");
-  EXPECT_TRUE(contains(e, "visualization: visualization/pendulum requires a configured visualizer")) << e;
+  EXPECT_TRUE(contains(e, "visualization: visualization/pendulum requires a configured visualizer"))
+      << e;
   EXPECT_TRUE(contains(e, "visualizer/file")) << e;
 }
 
@@ -116,10 +123,11 @@ TEST(Visualizations, PendulumPoleIsWhereTheAngleSays) {
 TEST(Visualizations, LinearFieldHasTheMeanColourOfTheJetRamp) {
   // A function whose values are uniform over the field: the jet ramp's mean colour is
   // (1/2, 2/3, 1/2) (integrate its three piecewise linear channels over [0, 1]).
-  auto tree = build(std::string(kVisualizer) +
-                    "f: {type: mapping/test/function, function: x0}\n"
-                    "visualization: {type: visualization/field/mapping, mapping: f, field_dims: [0, 1],\n"
-                    "  input_min: [0, 0], input_max: [1, 1], points: 4096}\n");
+  auto tree =
+      build(std::string(kVisualizer) +
+            "f: {type: mapping/test/function, function: x0}\n"
+            "visualization: {type: visualization/field/mapping, mapping: f, field_dims: [0, 1],\n"
+            "  input_min: [0, 0], input_max: [1, 1], points: 4096}\n");
   RasterCanvas c(128, 128);
   visualization(*tree, "visualization")->render(c);
   const Mean m = mean_colour(c, 0, 0, 128, 128);
@@ -162,10 +170,11 @@ TEST(Visualizations, ProjectionCollapsesTheHiddenDimensions) {
   // x0 * x2 with x2 in [-1, 1]: the max over x2 is x0 (increasing to the right), the min is -x0
   // (decreasing), and the mean is 0 everywhere (a uniform field).
   auto render = [](const std::string& projection, RasterCanvas* c) {
-    auto tree = build(std::string(kVisualizer) +
-                      "f: {type: mapping/test/function, function: x0*x2}\n"
-                      "visualization: {type: visualization/field/mapping, mapping: f, projection: " +
-                      projection + ",\n  input_min: [0, 0, -1], input_max: [1, 1, 1], points: 4096}\n");
+    auto tree =
+        build(std::string(kVisualizer) +
+              "f: {type: mapping/test/function, function: x0*x2}\n"
+              "visualization: {type: visualization/field/mapping, mapping: f, projection: " +
+              projection + ",\n  input_min: [0, 0, -1], input_max: [1, 1, 1], points: 4096}\n");
     visualization(*tree, "visualization")->render(*c);
   };
   RasterCanvas max(64, 64), min(64, 64), mean(64, 64);
@@ -195,10 +204,11 @@ TEST(Visualizations, FieldResolutionFollowsTheManualRule) {
 
 TEST(Visualizations, SliceFixesTheOtherDimensionsAtTheOperatingPoint) {
   // x0 * x2 at x2 = -1: decreasing to the right.
-  auto tree = build(std::string(kVisualizer) +
-                    "f: {type: mapping/test/function, function: x0*x2}\n"
-                    "visualization: {type: visualization/slice, mapping: f, field_dims: [0, 1],\n"
-                    "  input_min: [0, 0, -1], input_max: [1, 1, 1], operating_point: [0, 0, -1], points: 400}\n");
+  auto tree = build(
+      std::string(kVisualizer) +
+      "f: {type: mapping/test/function, function: x0*x2}\n"
+      "visualization: {type: visualization/slice, mapping: f, field_dims: [0, 1],\n"
+      "  input_min: [0, 0, -1], input_max: [1, 1, 1], operating_point: [0, 0, -1], points: 400}\n");
   RasterCanvas c(40, 40);
   visualization(*tree, "visualization")->render(c);
   EXPECT_EQ(tree->get<FunctionMapping>("f")->calls.load(), 400);
@@ -207,11 +217,13 @@ TEST(Visualizations, SliceFixesTheOtherDimensionsAtTheOperatingPoint) {
 }
 
 TEST(Visualizations, BadFieldDimensionsAreConfigErrors) {
-  const std::string e = build_error(std::string(kVisualizer) +
-                                    "f: {type: mapping/test/function}\n"
-                                    "visualization: {type: visualization/field/mapping, mapping: f, field_dims: [0, 5],\n"
-                                    "  input_min: [0, 0], input_max: [1, 1]}\n");
-  EXPECT_TRUE(contains(e, "visualization: field_dims entry 5 is not an input dimension (0..1)")) << e;
+  const std::string e = build_error(
+      std::string(kVisualizer) +
+      "f: {type: mapping/test/function}\n"
+      "visualization: {type: visualization/field/mapping, mapping: f, field_dims: [0, 5],\n"
+      "  input_min: [0, 0], input_max: [1, 1]}\n");
+  EXPECT_TRUE(contains(e, "visualization: field_dims entry 5 is not an input dimension (0..1)"))
+      << e;
 }
 
 TEST(Visualizations, StatePlotDrawsTheSignalHistory) {

@@ -20,7 +20,8 @@ namespace {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
-// The configuration a cfg/visualization file is meant for, from its "#   grld cfg/... cfg/visualization/x.yaml" line.
+// The configuration a cfg/visualization file is meant for, from its "#   grld cfg/...
+// cfg/visualization/x.yaml" line.
 std::string base_config(const std::string& overlay) {
   std::istringstream in(read_file(overlay));
   static const std::regex usage(R"(#\s+grld (cfg/\S+\.yaml) cfg/visualization/\S+\.yaml.*)");
@@ -35,7 +36,8 @@ struct Picture {
   std::vector<uint8_t> rgb;
   size_t colours() const {
     std::set<uint32_t> c;
-    for (size_t i = 0; i + 2 < rgb.size(); i += 3) c.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
+    for (size_t i = 0; i + 2 < rgb.size(); i += 3)
+      c.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
     return c.size();
   }
 };
@@ -51,17 +53,20 @@ TEST(Visualizer, EverySampleConfigurationRendersPictures) {
     if (entry.path().extension() != ".yaml" || overlay.find("glut") != std::string::npos) continue;
     SCOPED_TRACE(overlay);
     const std::string base = base_config(overlay);
-    ASSERT_FALSE(base.empty()) << overlay << " has no '#   grld cfg/... cfg/visualization/...' usage line";
+    ASSERT_FALSE(base.empty()) << overlay
+                               << " has no '#   grld cfg/... cfg/visualization/...' usage line";
     // At 1000 steps per second the signal plots (sampled every 10 ms) get enough points.
     const std::string dir = temp_dir("vis_" + entry.path().stem().string());
     std::string out;
-    const int status = run_command(binary_path("grld") + " --quiet " + quoted(source_path(base)) + " " +
-                                       quoted(overlay) + " experiment/trials=2 experiment/rate=1000 experiment/output=" +
-                                       quoted(dir + "/out") + " visualizer/output=" + quoted(dir + "/pics"),
-                                   &out);
+    const int status = run_command(
+        binary_path("grld") + " --quiet " + quoted(source_path(base)) + " " + quoted(overlay) +
+            " experiment/trials=2 experiment/rate=1000 experiment/output=" + quoted(dir + "/out") +
+            " visualizer/output=" + quoted(dir + "/pics"),
+        &out);
     ASSERT_EQ(status, 0) << out;
     std::vector<std::string> pictures;
-    for (const auto& p : std::filesystem::directory_iterator(dir + "/pics")) pictures.push_back(p.path().string());
+    for (const auto& p : std::filesystem::directory_iterator(dir + "/pics"))
+      pictures.push_back(p.path().string());
     EXPECT_FALSE(pictures.empty());
     for (const std::string& path : pictures) {
       Picture p;
@@ -78,10 +83,11 @@ TEST(Visualizer, PendulumValueFieldShowsTheLearnedValues) {
   // After 60 episodes the swing-up value is far from uniform: the field uses most of the ramp.
   const std::string dir = temp_dir("vis_value");
   std::string out;
-  ASSERT_EQ(run_command(binary_path("grld") + " --quiet " + quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+  ASSERT_EQ(run_command(binary_path("grld") + " --quiet " +
+                            quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
                             quoted(source_path("cfg/visualization/pendulum.yaml")) +
-                            " experiment/trials=60 visualizer/interval=0 experiment/output=" + quoted(dir + "/out") +
-                            " visualizer/output=" + quoted(dir + "/pics"),
+                            " experiment/trials=60 visualizer/interval=0 experiment/output=" +
+                            quoted(dir + "/out") + " visualizer/output=" + quoted(dir + "/pics"),
                         &out),
             0)
       << out;
@@ -115,13 +121,14 @@ TEST(Visualizer, DrawingDoesNotChangeLearningResults) {
   // The visualizer evaluates the policy every 10 ms while learning runs; it reads the models only
   // at the learning loop's pause points, so every number of the run is unchanged.
   const std::string dir = temp_dir("vis_determinism");
-  const std::string common = binary_path("grld") + " --quiet " + quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) +
+  const std::string common = binary_path("grld") + " --quiet " +
+                             quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) +
                              " experiment/trials=40";
   std::string out;
   ASSERT_EQ(run_command(common + " experiment/output=" + quoted(dir + "/plain"), &out), 0) << out;
   ASSERT_EQ(run_command(common + " " + quoted(source_path("cfg/visualization/pendulum.yaml")) +
-                            " visualizer/interval=0.01 value/points=256 experiment/output=" + quoted(dir + "/drawn") +
-                            " visualizer/output=" + quoted(dir + "/pics"),
+                            " visualizer/interval=0.01 value/points=256 experiment/output=" +
+                            quoted(dir + "/drawn") + " visualizer/output=" + quoted(dir + "/pics"),
                         &out),
             0)
       << out;
@@ -134,17 +141,21 @@ TEST(Visualizer, NumberedFramesAreWrittenWhileLearningRuns) {
   const std::string dir = temp_dir("vis_frames");
   std::string out;
   // 8 episodes of 100 steps at 200 Hz take 4 s: at 0.5 s per picture, several frames.
-  ASSERT_EQ(run_command(binary_path("grld") + " --quiet " + quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
-                            quoted(source_path("cfg/visualization/pendulum.yaml")) +
-                            " experiment/trials=8 experiment/rate=200 visualizer/interval=0.5 visualizer/frames=1"
-                            " experiment/output=" + quoted(dir + "/out") + " visualizer/output=" + quoted(dir + "/pics"),
-                        &out),
-            0)
+  ASSERT_EQ(
+      run_command(
+          binary_path("grld") + " --quiet " + quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) +
+              " " + quoted(source_path("cfg/visualization/pendulum.yaml")) +
+              " experiment/trials=8 experiment/rate=200 visualizer/interval=0.5 visualizer/frames=1"
+              " experiment/output=" +
+              quoted(dir + "/out") + " visualizer/output=" + quoted(dir + "/pics"),
+          &out),
+      0)
       << out;
   int frames = 0;
   for (const auto& p : std::filesystem::directory_iterator(dir + "/pics")) {
     const std::string name = p.path().filename().string();
-    EXPECT_TRUE(std::regex_match(name, std::regex(R"((visualization|value|angle)-\d{6}\.png)"))) << name;
+    EXPECT_TRUE(std::regex_match(name, std::regex(R"((visualization|value|angle)-\d{6}\.png)")))
+        << name;
     frames += name.rfind("visualization-", 0) == 0;
   }
   EXPECT_GE(frames, 3);
@@ -158,7 +169,8 @@ struct Screenshot {
     int n = 0;
     for (uint32_t p : pixels) {
       const int pr = (p >> 16) & 0xff, pg = (p >> 8) & 0xff, pb = p & 0xff;
-      n += std::abs(pr - r) <= tolerance && std::abs(pg - g) <= tolerance && std::abs(pb - b) <= tolerance;
+      n += std::abs(pr - r) <= tolerance && std::abs(pg - g) <= tolerance &&
+           std::abs(pb - b) <= tolerance;
     }
     return n;
   }
@@ -166,19 +178,24 @@ struct Screenshot {
 
 bool parse_xwd(const std::string& data, Screenshot* shot) {
   auto u32 = [&](size_t at) {
-    return static_cast<uint32_t>(static_cast<uint8_t>(data[at])) << 24 | static_cast<uint8_t>(data[at + 1]) << 16 |
-           static_cast<uint8_t>(data[at + 2]) << 8 | static_cast<uint8_t>(data[at + 3]);
+    return static_cast<uint32_t>(static_cast<uint8_t>(data[at])) << 24 |
+           static_cast<uint8_t>(data[at + 1]) << 16 | static_cast<uint8_t>(data[at + 2]) << 8 |
+           static_cast<uint8_t>(data[at + 3]);
   };
   if (data.size() < 100) return false;
-  const uint32_t header = u32(0), width = u32(16), height = u32(20), byte_order = u32(28), bpp = u32(44),
-                 stride = u32(48), ncolors = u32(76);
+  const uint32_t header = u32(0), width = u32(16), height = u32(20), byte_order = u32(28),
+                 bpp = u32(44), stride = u32(48), ncolors = u32(76);
   // Xvfb reports 24 or 32 bits per pixel for the same 4-byte pixels; the stride says which.
-  if ((bpp != 24 && bpp != 32) || width == 0) return (void)std::fprintf(stderr, "xwd: %u bits per pixel\n", bpp), false;
+  if ((bpp != 24 && bpp != 32) || width == 0)
+    return (void)std::fprintf(stderr, "xwd: %u bits per pixel\n", bpp), false;
   const uint32_t bytes = stride / width;
-  if (bytes != 3 && bytes != 4) return (void)std::fprintf(stderr, "xwd: %u bytes per pixel\n", bytes), false;
+  if (bytes != 3 && bytes != 4)
+    return (void)std::fprintf(stderr, "xwd: %u bytes per pixel\n", bytes), false;
   const size_t start = header + static_cast<size_t>(ncolors) * 12;
   if (data.size() < start + static_cast<size_t>(stride) * height)
-    return (void)std::fprintf(stderr, "xwd: %zu bytes, expected %zu\n", data.size(), start + static_cast<size_t>(stride) * height), false;
+    return (void)std::fprintf(stderr, "xwd: %zu bytes, expected %zu\n", data.size(),
+                              start + static_cast<size_t>(stride) * height),
+           false;
   shot->width = static_cast<int>(width);
   shot->height = static_cast<int>(height);
   shot->pixels.clear();
@@ -196,26 +213,31 @@ bool parse_xwd(const std::string& data, Screenshot* shot) {
 }
 
 TEST(Visualizer, GlutWindowUnderXvfbShowsThePendulum) {
-  if (Registry::instance().find("visualizer/glut") == nullptr) GTEST_SKIP() << "built without addons/gl";
+  if (Registry::instance().find("visualizer/glut") == nullptr)
+    GTEST_SKIP() << "built without addons/gl";
   std::string out;
-  if (run_command("command -v Xvfb && command -v xwd", &out) != 0) GTEST_SKIP() << "Xvfb or xwd not installed";
+  if (run_command("command -v Xvfb && command -v xwd", &out) != 0)
+    GTEST_SKIP() << "Xvfb or xwd not installed";
   const std::string dir = temp_dir("vis_glut");
   // A free display number; the screenshot is taken while learning runs (5 episodes at 100 Hz).
   const std::string script = dir + "/run.sh";
-  std::ofstream(script) << "set -u\n"
-                           "d=99; while [ -e /tmp/.X$d-lock ] || [ -e /tmp/.X11-unix/X$d ]; do d=$((d+1)); done\n"
-                           "Xvfb :$d -screen 0 1024x480x24 -br -nolisten tcp >/dev/null 2>&1 & xvfb=$!\n"
-                           "for i in $(seq 50); do [ -e /tmp/.X11-unix/X$d ] && break; sleep 0.1; done\n"
-                           "DISPLAY=:$d " + binary_path("grld") + " --quiet " +
-                               quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
-                               quoted(source_path("cfg/visualization/pendulum_glut.yaml")) +
-                               " experiment/trials=5 experiment/rate=100 experiment/output=" + quoted(dir + "/out") +
-                               " & grld=$!\n"
-                           "sleep 3\n"
-                           "xwd -root -silent -display :$d > " + quoted(dir + "/shot.xwd") + "; shot=$?\n"
-                           "wait $grld; status=$?\n"
-                           "kill $xvfb; wait $xvfb 2>/dev/null\n"
-                           "[ $shot -eq 0 ] && exit $status || exit 90\n";
+  std::ofstream(script)
+      << "set -u\n"
+         "d=99; while [ -e /tmp/.X$d-lock ] || [ -e /tmp/.X11-unix/X$d ]; do d=$((d+1)); done\n"
+         "Xvfb :$d -screen 0 1024x480x24 -br -nolisten tcp >/dev/null 2>&1 & xvfb=$!\n"
+         "for i in $(seq 50); do [ -e /tmp/.X11-unix/X$d ] && break; sleep 0.1; done\n"
+         "DISPLAY=:$d " +
+             binary_path("grld") + " --quiet " + quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) +
+             " " + quoted(source_path("cfg/visualization/pendulum_glut.yaml")) +
+             " experiment/trials=5 experiment/rate=100 experiment/output=" + quoted(dir + "/out") +
+             " & grld=$!\n"
+             "sleep 3\n"
+             "xwd -root -silent -display :$d > " +
+             quoted(dir + "/shot.xwd") +
+             "; shot=$?\n"
+             "wait $grld; status=$?\n"
+             "kill $xvfb; wait $xvfb 2>/dev/null\n"
+             "[ $shot -eq 0 ] && exit $status || exit 90\n";
   ASSERT_EQ(run_command("sh " + quoted(script), &out), 0) << out;
   Screenshot shot;
   const std::string xwd = read_file(dir + "/shot.xwd");

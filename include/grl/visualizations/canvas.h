@@ -56,7 +56,7 @@ class Canvas {
   // Like view(), but widens the rectangle in one direction so world units are square on screen.
   void view_fit(double x0, double y0, double x1, double y1);
   void polyline(const std::vector<Point2>& points, Color c, double width_px = 1);
-  void rectangle(Point2 a, Point2 b, Color c);  // filled, corners a and b
+  void rectangle(Point2 a, Point2 b, Color c);                   // filled, corners a and b
   void frame(Point2 a, Point2 b, Color c, double width_px = 1);  // outline
 };
 
@@ -74,7 +74,9 @@ class RasterCanvas : public Canvas {
   void image(const Image& image) override;
 
   // 8-bit RGB of pixel (x, y).
-  const uint8_t* pixel(int x, int y) const { return &rgb_[(static_cast<size_t>(y) * width_ + x) * 3]; }
+  const uint8_t* pixel(int x, int y) const {
+    return &rgb_[(static_cast<size_t>(y) * width_ + x) * 3];
+  }
   // The pixel that shows world point p.
   void to_pixel(Point2 p, double* px, double* py) const;
   const std::vector<uint8_t>& rgb() const { return rgb_; }
