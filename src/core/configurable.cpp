@@ -91,7 +91,13 @@ const TypeInfo& Registry::resolve(const std::string& name, const std::string& ba
     std::vector<std::string> of_kind;
     for (const std::string& m : matches)
       if (types_.at(m).is_a(base)) of_kind.push_back(m);
-    if (!of_kind.empty()) matches = of_kind;
+    if (!of_kind.empty()) {
+      matches = of_kind;
+    } else if (matches.size() > 1) {
+      throw ConfigError("type '" + name + "' names " + text::join(matches, ", ") +
+                        ", none of them of the expected kind; expected a type starting with '" +
+                        base + "' (grlq " + base + " lists them)");
+    }
   }
   if (matches.size() == 1) return types_.at(matches.front());
   if (matches.size() > 1) {

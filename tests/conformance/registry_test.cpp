@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <fstream>
@@ -94,6 +95,8 @@ const std::vector<std::pair<std::string, std::string>> kCompanions = {
     {"communicator", "{type: communicator/zeromq/request_reply, role: ZMQ_REP, addr: "
                      "'tcp://127.0.0.1:5593', timeout: 1}"},
     {"signal/vector", "{type: signal/vector}"},
+    {"signal/matrix", "{type: signal/matrix}"},
+    {"projector/sample", "{type: projector/sample/ann, inputs: 2}"},
     {"random_generator", "{type: random_generator/uniform}"},
     {"observation_model", "om"},
     {"mapping/puddle", "{type: mapping/puddle}"},
@@ -269,7 +272,11 @@ Case make_case(const TypeInfo& info) {
     return c;
   }
   std::ostringstream os;
-  os << kContext << "obj:\n  type: " << info.name << "\n";
+  os << kContext;
+  // Visualizations draw through a visualizer, which must be defined before them.
+  if (info.name.rfind("visualization/", 0) == 0)
+    os << "vis: {type: visualizer/file, output: " << scratch_dir() << "/vis, interval: 0}\n";
+  os << "obj:\n  type: " << info.name << "\n";
   for (const ParamSpec& ps : info.request()) {
     if (ps.provided()) continue;
     if (ps.optional && !(ps.is_object() && kFillOptional.count(ps.base))) continue;
@@ -436,6 +443,9 @@ class Conformance : public ::testing::TestWithParam<std::string> {};
 TEST_P(Conformance, BuildsDumpsIdenticallyResetsAndRunsFinite) {
   const TypeInfo& info = Registry::instance().resolve(GetParam());
   if (kExcluded.count(info.name)) GTEST_SKIP() << "covered by " << kExcluded.at(info.name);
+  // A window needs an X display; Visualizer.GlutWindowUnderXvfbShowsThePendulum starts Xvfb.
+  if (info.name == "visualizer/glut" && std::getenv("DISPLAY") == nullptr)
+    GTEST_SKIP() << "no X display; covered by Visualizer.GlutWindowUnderXvfbShowsThePendulum";
   const Case c = make_case(info);
   ASSERT_TRUE(c.problem.empty()) << c.problem;
   SCOPED_TRACE(c.yaml);
