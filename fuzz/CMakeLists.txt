@@ -7,7 +7,7 @@
 # cfg/ that use only these types instantiate completely.
 set(GRL_FUZZ_SOURCES
   core/component.cpp core/configurable.cpp core/configuration.cpp core/errors.cpp
-  core/expression.cpp core/io.cpp core/log.cpp core/text.cpp core/tree.cpp
+  core/expression.cpp core/io.cpp core/log.cpp core/pause.cpp core/text.cpp core/tree.cpp
   misc/csv.cpp signals/signal.cpp
   experiments/online_learning.cpp experiments/multi.cpp experiments/progress.cpp
   environments/modeled.cpp environments/pendulum.cpp environments/task.cpp environments/regulator.cpp

@@ -45,7 +45,7 @@ endif()
 if(GRL_SANITIZE MATCHES "thread")
   set(GRL_THREAD_SOURCES
     core/component.cpp core/configurable.cpp core/configuration.cpp core/errors.cpp
-    core/expression.cpp core/io.cpp core/log.cpp core/text.cpp core/tree.cpp
+    core/expression.cpp core/io.cpp core/log.cpp core/pause.cpp core/text.cpp core/tree.cpp
     experiments/online_learning.cpp experiments/multi.cpp experiments/progress.cpp
     environments/modeled.cpp environments/pendulum.cpp environments/task.cpp environments/regulator.cpp
     agents/dyna.cpp agents/td.cpp
