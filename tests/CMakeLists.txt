@@ -7,6 +7,15 @@ include(GoogleTest)
 file(GLOB_RECURSE GRL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 file(GLOB_RECURSE GRL_LEARNING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learning/*_test.cpp)
 list(REMOVE_ITEM GRL_TEST_SOURCES ${GRL_LEARNING_TEST_SOURCES})
+# Add-ons this build leaves out (each addons/*/CMakeLists.txt that returns early says so), for the
+# tests that check what only the full build has, e.g. that docs/reference.md is current.
+get_property(GRL_DISABLED_ADDONS_LIST GLOBAL PROPERTY GRL_DISABLED_ADDONS)
+if(GRL_DISABLED_ADDONS_LIST)
+  list(REMOVE_DUPLICATES GRL_DISABLED_ADDONS_LIST)
+endif()
+string(REPLACE ";" " " GRL_DISABLED_ADDONS "${GRL_DISABLED_ADDONS_LIST}")
+set_source_files_properties(apps/grlq_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS "GRL_DISABLED_ADDONS=\"${GRL_DISABLED_ADDONS}\"")
 foreach(exe grl_tests grl_learning_tests)
   if(exe STREQUAL grl_tests)
     add_executable(${exe} ${GRL_TEST_SOURCES} support/test_util.cpp support/alloc_counter.cpp)

@@ -6,6 +6,7 @@
 option(GRL_WITH_MATLAB "Build the MEX interface for Octave and Matlab when found" ON)
 if(NOT GRL_WITH_MATLAB)
   message(STATUS "GRL add-on matlab: disabled (GRL_WITH_MATLAB=OFF)")
+  set_property(GLOBAL APPEND PROPERTY GRL_DISABLED_ADDONS matlab)
   return()
 endif()
 

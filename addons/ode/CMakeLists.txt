@@ -32,6 +32,7 @@ endif()
 
 if(_grl_ode_reason)
   message(STATUS "GRL add-on ode: disabled (${_grl_ode_reason})")
+  set_property(GLOBAL APPEND PROPERTY GRL_DISABLED_ADDONS ode)
   return()
 endif()
 message(STATUS "GRL add-on ode: enabled (ODE ${GRL_ODE_VERSION})")

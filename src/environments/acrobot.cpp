@@ -92,7 +92,7 @@ GRL_REGISTER_TYPE(AcrobotBalancingTask, "task/acrobot/balancing", "Acrobot balan
 // Angles are normalised into [-pi, pi) for the observation and the reward, as in the reference
 // (with the default goal theta1 = pi this puts the cost discontinuity at the goal; see
 // docs/environments.md).
-class AcrobotRegulatorTask : public RegulatorTask {
+class AcrobotRegulatorTask : public TwoLinkRegulatorTask {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     RegulatorTask::request(role, config);
@@ -102,32 +102,9 @@ class AcrobotRegulatorTask : public RegulatorTask {
   }
 
   void configure(Configuration& config) override {
-    RegulatorTask::configure(config);
-    require_sizes(4, 1, "acrobot");
-    provide(config, make_vector({-M_PI, -M_PI, -kMaxVel1, -kMaxVel2}),
-            make_vector({M_PI, M_PI, kMaxVel1, kMaxVel2}), make_vector({-1}), make_vector({1}),
-            -1000, 0);
+    configure_two_link(config, 1, "acrobot", kMaxVel1, kMaxVel2, make_vector({-1}),
+                       make_vector({1}));
   }
-
-  void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state_size(s, 5, "acrobot", path());
-    normalize(s, &obs->v);
-    obs->absorbing = false;
-    *terminal = regulator_terminal(s);
-  }
-
-  void evaluate(const Vector& s, const Vector& a, const Vector& next,
-                double* reward) const override {
-    normalize(s, &scratch_);
-    *reward = regulator_reward(scratch_, a);
-  }
-
- private:
-  static void normalize(const Vector& s, Vector* out) {
-    out->resize(4);
-    *out << wrap_centered(s[0]), wrap_centered(s[1]), s[2], s[3];
-  }
-  mutable Vector scratch_;
 };
 
 GRL_REGISTER_TYPE(AcrobotRegulatorTask, "task/acrobot/regulator", "Acrobot regulator task");

@@ -192,4 +192,34 @@ bool RegulatorTask::reward_hessian(const Vector& state, const Vector& action,
   return true;
 }
 
+void TwoLinkRegulatorTask::configure_two_link(Configuration& config, Eigen::Index actions,
+                                              const char* system, double velocity1_max,
+                                              double velocity2_max, const Vector& action_min,
+                                              const Vector& action_max) {
+  RegulatorTask::configure(config);
+  system_ = system;
+  require_sizes(4, actions, system);
+  provide(config, make_vector({-M_PI, -M_PI, -velocity1_max, -velocity2_max}),
+          make_vector({M_PI, M_PI, velocity1_max, velocity2_max}), action_min, action_max, -1000,
+          0);
+}
+
+void TwoLinkRegulatorTask::observe(const Vector& state, Observation* obs, int* terminal) const {
+  require_state_size(state, 5, system_, path());
+  normalize(state, &obs->v);
+  obs->absorbing = false;
+  *terminal = regulator_terminal(state);
+}
+
+void TwoLinkRegulatorTask::evaluate(const Vector& state, const Vector& action, const Vector& next,
+                                    double* reward) const {
+  normalize(state, &scratch_);
+  *reward = regulator_reward(scratch_, action);
+}
+
+void TwoLinkRegulatorTask::normalize(const Vector& state, Vector* out) {
+  out->resize(4);
+  *out << wrap_centered(state[0]), wrap_centered(state[1]), state[2], state[3];
+}
+
 }  // namespace grl

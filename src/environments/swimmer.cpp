@@ -48,7 +48,9 @@ class SwimmerDynamics : public Dynamics {
     rhs_.resize(d);
     acc_.resize(d);
     e3_.resize(d, d);
-    ldlt_ = Eigen::LDLT<Matrix>(d);
+    // Sized now so that solving never allocates; computing on the identity also sets the
+    // status, which the sized constructor leaves uninitialised.
+    ldlt_.compute(Matrix::Identity(d, d));
   }
 
   int segments() const { return d_; }

@@ -88,7 +88,7 @@ class TlmBalancingTask : public Task {
 GRL_REGISTER_TYPE(TlmBalancingTask, "task/tlm/balancing", "Two-link manipulator balancing task");
 
 // Regulator on angle-normalised states (observation and reward).
-class TlmRegulatorTask : public RegulatorTask {
+class TlmRegulatorTask : public TwoLinkRegulatorTask {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     RegulatorTask::request(role, config);
@@ -98,32 +98,9 @@ class TlmRegulatorTask : public RegulatorTask {
   }
 
   void configure(Configuration& config) override {
-    RegulatorTask::configure(config);
-    require_sizes(4, 2, "two-link manipulator");
-    provide(config, make_vector({-M_PI, -M_PI, -kMaxVel, -kMaxVel}),
-            make_vector({M_PI, M_PI, kMaxVel, kMaxVel}), -tlm_action_max(), tlm_action_max(), -1000,
-            0);
+    configure_two_link(config, 2, "two-link manipulator", kMaxVel, kMaxVel, -tlm_action_max(),
+                       tlm_action_max());
   }
-
-  void observe(const Vector& s, Observation* obs, int* terminal) const override {
-    require_state_size(s, 5, "two-link manipulator", path());
-    normalize(s, &obs->v);
-    obs->absorbing = false;
-    *terminal = regulator_terminal(s);
-  }
-
-  void evaluate(const Vector& s, const Vector& a, const Vector& next,
-                double* reward) const override {
-    normalize(s, &scratch_);
-    *reward = regulator_reward(scratch_, a);
-  }
-
- private:
-  static void normalize(const Vector& s, Vector* out) {
-    out->resize(4);
-    *out << wrap_centered(s[0]), wrap_centered(s[1]), s[2], s[3];
-  }
-  mutable Vector scratch_;
 };
 
 GRL_REGISTER_TYPE(TlmRegulatorTask, "task/tlm/regulator", "Two-link manipulator regulator task");

@@ -75,6 +75,7 @@ class DictionaryRepresentation : public Representation {
     key_.resize(words * 8);
     char* at = key_.data();
     auto put = [&](const void* src, size_t n) {
+      if (n == 0) return;  // an empty projection's data() may be null
       std::memcpy(at, src, n);
       at += n;
     };

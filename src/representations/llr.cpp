@@ -67,7 +67,9 @@ class LlrRepresentation : public Representation {
     rhs_.setZero(m, n);
     beta_.setZero(m, n);
     a_.setZero(m);
-    ldlt_ = Eigen::LDLT<Matrix>(m);
+    // Sizes the factorisation's storage now (no allocation per query); computing it on the
+    // identity also sets its status, which the sized constructor leaves uninitialised.
+    ldlt_.compute(Matrix::Identity(m, m));
     mean_.setZero(n);
   }
 

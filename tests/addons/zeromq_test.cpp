@@ -321,6 +321,12 @@ TEST(CommunicatorRepresentation, ReadWriteUpdateFinalizeReachTheRemoteStore) {
     for (int k = 0; k < 5; ++k) {
       s->recv(&m);
       const int code = static_cast<int>(m[0]);
+      if (code == 3) {  // FINALIZE carries no input
+        ++finalized;
+        s->send(Vector());
+        continue;
+      }
+      ASSERT_GE(m.size(), 3);
       const Vector x = m.segment(1, 2);
       if (code == 0) {
         s->send(Vector::Constant(1, w.dot(x)));
@@ -328,7 +334,6 @@ TEST(CommunicatorRepresentation, ReadWriteUpdateFinalizeReachTheRemoteStore) {
       }
       if (code == 1) w += m[4] * (m[3] - w.dot(x)) * x;
       if (code == 2) w += m[3] * x;
-      if (code == 3) ++finalized;
       s->send(Vector());
     }
   });

@@ -21,16 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
@@ -46,8 +36,8 @@ const std::string& reference() {
 // Runs grld in `dir` with -q (so that only errors are printed) and the given quoted arguments.
 int grld_in(const std::string& dir, const std::string& args, std::string* output,
             const std::string& prefix = "") {
-  return run_command("cd " + quoted(dir) + " && " + prefix + binary_path("grld") + " -q " + args,
-                     output);
+  return run_command(
+      "cd " + shell_quoted(dir) + " && " + prefix + binary_path("grld") + " -q " + args, output);
 }
 
 // Files in `dir` (recursively) that are left-overs of an unfinished write.
@@ -86,19 +76,21 @@ TEST(BadInput, MalformedYamlNamesFileLineAndColumn) {
   const std::string file =
       write(dir + "/broken.yaml", "experiment:\n  type: experiment/online_learning\n  runs: [1, 2\n");
   std::string out;
-  expect_failure(grld_in(dir, quoted(file), &out), out, dir, {file + ":"}, 1);
+  expect_failure(grld_in(dir, shell_quoted(file), &out), out, dir, {file + ":"}, 1);
   // Tabs are not YAML indentation.
   const std::string tabs = write(dir + "/tabs.yaml", "experiment:\n\ttype: experiment/online_learning\n");
-  expect_failure(grld_in(dir, quoted(tabs), &out), out, dir, {tabs + ":2:"}, 1);
+  expect_failure(grld_in(dir, shell_quoted(tabs), &out), out, dir, {tabs + ":2:"}, 1);
 }
 
 TEST(BadInput, NotANumberIsOutOfEveryRange) {
   const std::string dir = temp_dir("bad_nan_param");
   std::string out;
-  expect_failure(grld_in(dir, quoted(reference()) + " experiment/agent/predictor/alpha=.nan", &out),
-                 out, dir, {"command line", "experiment/agent/predictor/alpha: ", "found '.nan'"}, 1);
   expect_failure(
-      grld_in(dir, quoted(reference()) + " experiment/environment/model/control_step=.nan", &out),
+      grld_in(dir, shell_quoted(reference()) + " experiment/agent/predictor/alpha=.nan", &out), out,
+      dir, {"command line", "experiment/agent/predictor/alpha: ", "found '.nan'"}, 1);
+  expect_failure(
+      grld_in(dir, shell_quoted(reference()) + " experiment/environment/model/control_step=.nan",
+              &out),
       out, dir, {"experiment/environment/model/control_step: "}, 1);
 }
 
@@ -106,9 +98,9 @@ TEST(BadInput, MissingLoadFileNamesTheFileAndTheObject) {
   const std::string dir = temp_dir("bad_load_missing");
   std::string out;
   expect_failure(grld_in(dir,
-                         quoted(reference()) + " experiment/trials=1 experiment/load_file=" +
-                             quoted(dir + "/nothing-run$run") +
-                             " experiment/output=" + quoted(dir + "/out"),
+                         shell_quoted(reference()) + " experiment/trials=1 experiment/load_file=" +
+                             shell_quoted(dir + "/nothing-run$run") +
+                             " experiment/output=" + shell_quoted(dir + "/out"),
                          &out),
                  out, dir,
                  {"experiment/agent/policy/representation: ",
@@ -121,14 +113,15 @@ TEST(BadInput, UnwritableOutputDirectory) {
   std::string out;
   // Nobody, not even root, can create a directory in /proc.
   expect_failure(grld_in(dir,
-                         quoted(reference()) +
+                         shell_quoted(reference()) +
                              " experiment/trials=1 experiment/output=/proc/grl-test/out",
                          &out),
                  out, dir, {"/proc/grl-test"});
   // A directory that exists but refuses new files.
-  expect_failure(grld_in(dir, quoted(reference()) + " experiment/trials=1 experiment/output=/proc/out",
-                         &out),
-                 out, dir, {"/proc/out"});
+  expect_failure(
+      grld_in(dir, shell_quoted(reference()) + " experiment/trials=1 experiment/output=/proc/out",
+              &out),
+      out, dir, {"/proc/out"});
 }
 
 TEST(BadInput, DiskFullLeavesNoPartialFile) {
@@ -139,12 +132,12 @@ TEST(BadInput, DiskFullLeavesNoPartialFile) {
                                         std::pair<int, std::string>{4, "/out-0.txt"}}) {
     const std::string dir = temp_dir("bad_disk_full_" + std::to_string(blocks));
     std::string out;
-    const int status = grld_in(
-        dir,
-        quoted(reference()) +
-            " experiment/trials=200 experiment/test_interval=0 experiment/output=" +
-            quoted(dir + "/out"),
-        &out, "trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; ");
+    const int status =
+        grld_in(dir,
+                shell_quoted(reference()) +
+                    " experiment/trials=200 experiment/test_interval=0 experiment/output=" +
+                    shell_quoted(dir + "/out"),
+                &out, "trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; ");
     expect_failure(status, out, dir, {reference() + ": ", dir + failing});
     EXPECT_FALSE(fs::exists(dir + "/out-0.txt")) << "an incomplete output file was left";
   }
@@ -156,10 +149,10 @@ TEST(BadInput, DivergingLearnedValueIsReportedWithThePath) {
   // Initial values at the ends of the double range: the first TD error overflows to infinity.
   const int status =
       grld_in(dir,
-              quoted(reference()) +
+              shell_quoted(reference()) +
                   " experiment/trials=5 experiment/agent/policy/representation/init_min=[-1e308]"
                   " experiment/agent/policy/representation/init_max=[1e308] experiment/output=" +
-                  quoted(dir + "/out"),
+                  shell_quoted(dir + "/out"),
               &out);
   expect_failure(status, out, dir,
                  {reference() + ": ", "experiment/agent/policy/representation: ", "finite"});
@@ -182,7 +175,7 @@ TEST(BadInput, EnvironmentReturningNaNIsReportedWithThePathAndStep) {
     policy: {type: mapping/policy/random}
 )");
   std::string out;
-  expect_failure(grld_in(dir, quoted(file), &out), out, dir,
+  expect_failure(grld_in(dir, shell_quoted(file), &out), out, dir,
                  {file + ": ", "experiment/environment: ", "reward is not finite at step 1"});
   EXPECT_FALSE(fs::exists(dir + "/out-0.txt")) << "an incomplete output file was left";
 }
@@ -191,9 +184,9 @@ TEST(BadInput, TruncatedSaveFileIsRefused) {
   const std::string dir = temp_dir("bad_truncated_save");
   std::string out;
   ASSERT_EQ(grld_in(dir,
-                    quoted(reference()) +
+                    shell_quoted(reference()) +
                         " experiment/trials=2 experiment/save_every=run experiment/output=" +
-                        quoted(dir + "/learned"),
+                        shell_quoted(dir + "/learned"),
                     &out),
             0)
       << out;
@@ -201,23 +194,23 @@ TEST(BadInput, TruncatedSaveFileIsRefused) {
   ASSERT_TRUE(fs::exists(saved));
   fs::resize_file(saved, fs::file_size(saved) / 2);
   expect_failure(grld_in(dir,
-                         quoted(reference()) + " experiment/trials=1 experiment/load_file=" +
-                             quoted(dir + "/learned-run$run") +
-                             " experiment/output=" + quoted(dir + "/loaded"),
+                         shell_quoted(reference()) + " experiment/trials=1 experiment/load_file=" +
+                             shell_quoted(dir + "/learned-run$run") +
+                             " experiment/output=" + shell_quoted(dir + "/loaded"),
                          &out),
                  out, dir, {"experiment/agent/policy/representation: ", saved, "truncated"});
   EXPECT_FALSE(fs::exists(dir + "/loaded-0.txt"));
   // An empty file and a file of another kind are refused the same way.
   fs::resize_file(saved, 0);
   expect_failure(grld_in(dir,
-                         quoted(reference()) + " experiment/trials=1 experiment/load_file=" +
-                             quoted(dir + "/learned-run$run"),
+                         shell_quoted(reference()) + " experiment/trials=1 experiment/load_file=" +
+                             shell_quoted(dir + "/learned-run$run"),
                          &out),
                  out, dir, {"experiment/agent/policy/representation: ", saved});
   write(saved, "trial,reward\n1,2\n");
   expect_failure(grld_in(dir,
-                         quoted(reference()) + " experiment/trials=1 experiment/load_file=" +
-                             quoted(dir + "/learned-run$run"),
+                         shell_quoted(reference()) + " experiment/trials=1 experiment/load_file=" +
+                             shell_quoted(dir + "/learned-run$run"),
                          &out),
                  out, dir, {"experiment/agent/policy/representation: ", saved});
 }

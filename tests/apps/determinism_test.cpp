@@ -16,12 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 // A short version of a sample configuration (the same overrides scripts/determinism uses).
 std::string short_run(const std::string& file) {
   const std::string text = read_file(file);
@@ -58,8 +52,8 @@ std::vector<std::pair<std::string, std::string>> run(const std::string& config,
                                                      const std::string& dir,
                                                      const std::string& extra) {
   std::string log;
-  const int status = run_command("cd " + quoted(dir) + " && " + binary_path("grld") + " -q -s 5 " +
-                                     quoted(config) + " " + extra,
+  const int status = run_command("cd " + shell_quoted(dir) + " && " + binary_path("grld") +
+                                     " -q -s 5 " + shell_quoted(config) + " " + extra,
                                  &log);
   EXPECT_EQ(status, 0) << config << ": " << log;
   std::vector<std::pair<std::string, std::string>> files;

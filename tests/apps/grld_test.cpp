@@ -15,21 +15,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 // grld started in a scratch directory, so that outputs of configurations with a relative
 // `output` do not land in the working directory of the tests.
 std::string grld_command() {
   static const std::string dir = temp_dir("grld_cwd");
-  return "cd " + quoted(dir) + " && " + binary_path("grld");
+  return "cd " + shell_quoted(dir) + " && " + binary_path("grld");
 }
 
 // Runs grld with the given (already quoted) arguments.
@@ -38,7 +28,7 @@ int grld(const std::string& args, std::string* output) {
 }
 
 const std::string& reference_config() {
-  static const std::string path = quoted(source_path("cfg/pendulum/sarsa_tc.yaml"));
+  static const std::string path = shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml"));
   return path;
 }
 
@@ -95,7 +85,8 @@ TEST(Grld, RunWritesTheOutputFileAndTheConfigurationAndExitsZero) {
   const std::string dir = temp_dir("grld_run");
   std::string out;
   const int status = grld(
-      reference_config() + " experiment/trials=22 experiment/output=" + quoted(dir + "/out"), &out);
+      reference_config() + " experiment/trials=22 experiment/output=" + shell_quoted(dir + "/out"),
+      &out);
   ASSERT_EQ(status, 0) << out;
   // Tests after 10 learning episodes each: two reported episodes, trial numbers 10 and 20.
   const auto rows = rows_of(dir + "/out-0.txt");
@@ -110,7 +101,7 @@ TEST(Grld, RunWritesTheOutputFileAndTheConfigurationAndExitsZero) {
   ASSERT_FALSE(written.empty());
   std::string printed;
   ASSERT_EQ(grld("-q --dry-run --print " + reference_config() +
-                     " experiment/trials=22 experiment/output=" + quoted(dir + "/out"),
+                     " experiment/trials=22 experiment/output=" + shell_quoted(dir + "/out"),
                  &printed),
             0)
       << printed;
@@ -123,7 +114,7 @@ TEST(Grld, ConfigurationErrorsAreOneReadableLineAndExitCodeOne) {
   const std::string file = config_with(dir, "alpha: 0.2", "alpah: 0.2");
   const int line = line_of(file, "alpah");
   std::string out;
-  int status = grld("--dry-run " + quoted(file), &out);
+  int status = grld("--dry-run " + shell_quoted(file), &out);
   expect_one_error_line(
       status, out,
       {file + ":" + std::to_string(line) + ":7: ", "experiment/agent/predictor/alpah: ",
@@ -131,7 +122,7 @@ TEST(Grld, ConfigurationErrorsAreOneReadableLineAndExitCodeOne) {
        "expected one of:", "did you mean 'alpha'?"});
 
   const std::string typo = config_with(dir, "type: sampler/greedy", "type: sampler/greedyy");
-  status = grld("--dry-run " + quoted(typo), &out);
+  status = grld("--dry-run " + shell_quoted(typo), &out);
   expect_one_error_line(
       status, out,
       {typo + ":" + std::to_string(line_of(typo, "greedyy")) + ":",
@@ -143,16 +134,17 @@ TEST(Grld, ConfigurationErrorsAreOneReadableLineAndExitCodeOne) {
                         {"command line", "experiment/agent/predictor/alpha: ",
                          "expected a number in [0, 1], found 2"});
 
-  status = grld(
-      "--dry-run " + reference_config() + " " + quoted("experiment/agent/predictor/gamma={a: 1}"),
-      &out);
+  status = grld("--dry-run " + reference_config() + " " +
+                    shell_quoted("experiment/agent/predictor/gamma={a: 1}"),
+                &out);
   expect_one_error_line(status, out,
                         {"experiment/agent/predictor/gamma: ", "expected a number, found a map"});
 
-  status = grld(
-      "--dry-run " + reference_config() + " " +
-          quoted("experiment/agent/policy/discretizer/min=experiment/environment/task/action_mn"),
-      &out);
+  status =
+      grld("--dry-run " + reference_config() + " " +
+               shell_quoted(
+                   "experiment/agent/policy/discretizer/min=experiment/environment/task/action_mn"),
+           &out);
   expect_one_error_line(status, out,
                         {"experiment/agent/policy/discretizer/min: ",
                          "'experiment/environment/task/action_mn' resolves to nothing",
@@ -160,9 +152,9 @@ TEST(Grld, ConfigurationErrorsAreOneReadableLineAndExitCodeOne) {
 
   // Errors while running are reported the same way (here: an output directory that is a file).
   std::ofstream(dir + "/blocker") << "x";
-  status = grld(
-      reference_config() + " experiment/trials=1 experiment/output=" + quoted(dir + "/blocker/out"),
-      &out);
+  status = grld(reference_config() +
+                    " experiment/trials=1 experiment/output=" + shell_quoted(dir + "/blocker/out"),
+                &out);
   EXPECT_NE(status, 0) << out;
   EXPECT_TRUE(contains(out, "grld: error: ")) << out;
   EXPECT_TRUE(contains(out, "blocker")) << out;
@@ -184,7 +176,7 @@ TEST(Grld, ProgressBarOnlyOnATerminal) {
   if (run_command("script -qec true /dev/null", &out) != 0)
     GTEST_SKIP() << "no pseudo-terminal (script)";
   const std::string run = grld_command() + " " + reference_config() + " experiment/trials=33";
-  ASSERT_EQ(run_command("script -qec " + quoted(run) + " /dev/null", &out), 0) << out;
+  ASSERT_EQ(run_command("script -qec " + shell_quoted(run) + " /dev/null", &out), 0) << out;
   EXPECT_TRUE(contains(out, "\r\033[K")) << out;
   EXPECT_TRUE(contains(out, "] episode ")) << out;
   EXPECT_TRUE(contains(out, "/33 |")) << out;           // episode count and limit
@@ -193,21 +185,23 @@ TEST(Grld, ProgressBarOnlyOnATerminal) {
   ASSERT_EQ(run_command(run, &out), 0) << out;
   EXPECT_FALSE(contains(out, "\r")) << out;
   EXPECT_FALSE(contains(out, "] episode ")) << out;
-  ASSERT_EQ(run_command("script -qec " + quoted(run + " --plain") + " /dev/null", &out), 0) << out;
+  ASSERT_EQ(run_command("script -qec " + shell_quoted(run + " --plain") + " /dev/null", &out), 0)
+      << out;
   EXPECT_FALSE(contains(out, "] episode ")) << out;
 }
 
 TEST(Grld, MissingFileSuggestsASimilarOne) {
   std::string out;
   const std::string wrong = source_path("cfg/pendulum/sarsa_t.yaml");
-  expect_one_error_line(grld(quoted(wrong), &out), out,
+  expect_one_error_line(grld(shell_quoted(wrong), &out), out,
                         {"'" + wrong + "' does not exist",
                          "did you mean '" + source_path("cfg/pendulum/sarsa_tc.yaml") + "'?"});
 }
 
 TEST(Grld, ConfigurationWithoutExperimentIsAnError) {
   std::string out;
-  expect_one_error_line(grld(quoted("expriment: {type: random_generator/uniform}"), &out), out,
+  expect_one_error_line(grld(shell_quoted("expriment: {type: random_generator/uniform}"), &out),
+                        out,
                         {"no top-level 'experiment'", "expriment", "did you mean 'expriment'?"});
 }
 
@@ -215,7 +209,8 @@ TEST(Grld, DryRunBuildsAndValidatesButRunsNothing) {
   const std::string dir = temp_dir("grld_dry");
   std::string out;
   ASSERT_EQ(
-      grld("--dry-run " + reference_config() + " experiment/output=" + quoted(dir + "/out"), &out),
+      grld("--dry-run " + reference_config() + " experiment/output=" + shell_quoted(dir + "/out"),
+           &out),
       0)
       << out;
   EXPECT_TRUE(contains(out, "configuration is valid")) << out;
@@ -235,17 +230,19 @@ TEST(Grld, PrintShowsTheResolvedConfigurationWhichReloadsToItself) {
   EXPECT_TRUE(contains(printed, "projector: experiment/agent/policy/projector")) << printed;
   std::ofstream(dir + "/printed.yaml") << printed;
   std::string again;
-  ASSERT_EQ(grld("-q --dry-run --print " + quoted(dir + "/printed.yaml"), &again), 0) << again;
+  ASSERT_EQ(grld("-q --dry-run --print " + shell_quoted(dir + "/printed.yaml"), &again), 0)
+      << again;
   EXPECT_EQ(again, printed);
   // --seed on the command line wins over the file's seed.
-  ASSERT_EQ(grld("-q --dry-run --print --seed 8 " + quoted(dir + "/printed.yaml"), &again), 0);
+  ASSERT_EQ(grld("-q --dry-run --print --seed 8 " + shell_quoted(dir + "/printed.yaml"), &again),
+            0);
   EXPECT_TRUE(contains(again, "seed: 8")) << again;
 }
 
 TEST(Grld, FilesInlineYamlAndOverridesMergeInOrder) {
   std::string out;
   ASSERT_EQ(grld("-q --dry-run --print " + reference_config() + " " +
-                     quoted("experiment: {trials: 4, agent: {predictor: {gamma: 0.5}}}") +
+                     shell_quoted("experiment: {trials: 4, agent: {predictor: {gamma: 0.5}}}") +
                      " experiment/agent/predictor/alpha=0.1 experiment/trials=5",
                  &out),
             0)
@@ -271,7 +268,7 @@ std::vector<std::vector<std::string>> run_seeded(const std::string& name, int se
   const std::string dir = temp_dir(name);
   std::string out;
   EXPECT_EQ(grld("-s " + std::to_string(seed) + " " + reference_config() +
-                     " experiment/trials=66 experiment/output=" + quoted(dir + "/out"),
+                     " experiment/trials=66 experiment/output=" + shell_quoted(dir + "/out"),
                  &out),
             0)
       << out;
@@ -299,15 +296,15 @@ TEST(Grld, SameSeedGivesIdenticalOutputAndAnotherSeedDiffers) {
 TEST(Grld, RunAloneEqualsTheSameRunAfterOthers) {
   const std::string dir = temp_dir("grld_runs");
   std::string out;
-  ASSERT_EQ(
-      grld("-q -s 3 " + reference_config() +
-               " experiment/trials=33 experiment/runs=2 experiment/output=" + quoted(dir + "/both"),
-           &out),
-      0)
+  ASSERT_EQ(grld("-q -s 3 " + reference_config() +
+                     " experiment/trials=33 experiment/runs=2 experiment/output=" +
+                     shell_quoted(dir + "/both"),
+                 &out),
+            0)
       << out;
   ASSERT_EQ(grld("-q -s 3 " + reference_config() +
                      " experiment/trials=33 experiment/run_offset=1 experiment/output=" +
-                     quoted(dir + "/alone"),
+                     shell_quoted(dir + "/alone"),
                  &out),
             0)
       << out;
@@ -322,11 +319,12 @@ TEST(Grld, InterruptLeavesACompleteOutputFileAndExitCode130) {
   const std::string part = dir + "/out-0.txt.part";
   // An unlimited run; interrupt it once a few lines have been written.
   const std::string script =
-      "cd " + quoted(dir) + " && " + binary_path("grld") + " " + reference_config() +
-      " experiment/trials=0 experiment/test_interval=1 experiment/output=" + quoted(dir + "/out") +
+      "cd " + shell_quoted(dir) + " && " + binary_path("grld") + " " + reference_config() +
+      " experiment/trials=0 experiment/test_interval=1 experiment/output=" +
+      shell_quoted(dir + "/out") +
       " > log 2>&1 & pid=$!; i=0; "
       "while [ $i -lt 1200 ] && ! { [ -f " +
-      quoted(part) + " ] && [ $(wc -l < " + quoted(part) +
+      shell_quoted(part) + " ] && [ $(wc -l < " + shell_quoted(part) +
       ") -ge 5 ]; }; "
       "do sleep 0.05; i=$((i+1)); done; "
       "kill -INT $pid; j=0; while kill -0 $pid 2>/dev/null && [ $j -lt 200 ]; do sleep 0.05; "
@@ -352,7 +350,7 @@ TEST(Grld, SavedPolicyIsLoadedByLoadFileAndRefusedByAnotherConfiguration) {
   // 10 learning episodes, one greedy test; the policy is saved at the end of the run.
   ASSERT_EQ(grld("-q -s 1 " + reference_config() +
                      " experiment/trials=11 experiment/save_every=run experiment/output=" +
-                     quoted(dir + "/learned"),
+                     shell_quoted(dir + "/learned"),
                  &out),
             0)
       << out;
@@ -362,8 +360,8 @@ TEST(Grld, SavedPolicyIsLoadedByLoadFileAndRefusedByAnotherConfiguration) {
   // A new run (another seed) that loads it and tests at once repeats the greedy test episode.
   ASSERT_EQ(
       grld("-q -s 2 " + reference_config() + " experiment/trials=1 experiment/test_interval=0 " +
-               quoted("experiment/load_file=" + dir + "/learned-run$run") +
-               " experiment/output=" + quoted(dir + "/loaded"),
+               shell_quoted("experiment/load_file=" + dir + "/learned-run$run") +
+               " experiment/output=" + shell_quoted(dir + "/loaded"),
            &out),
       0)
       << out;
@@ -374,7 +372,7 @@ TEST(Grld, SavedPolicyIsLoadedByLoadFileAndRefusedByAnotherConfiguration) {
   const int status =
       grld("-q " + reference_config() +
                " experiment/trials=1 experiment/agent/policy/representation/memory=1000 " +
-               quoted("experiment/load_file=" + dir + "/learned-run$run"),
+               shell_quoted("experiment/load_file=" + dir + "/learned-run$run"),
            &out);
   expect_one_error_line(
       status, out,
@@ -408,7 +406,7 @@ TEST(Grld, LearningCurvePlotHasOneStarPerColumnAtItsLevel) {
   std::string out;
   ASSERT_EQ(grld(reference_config() +
                      " experiment/trials=30 experiment/test_interval=-1 experiment/output=" +
-                     quoted(dir + "/out"),
+                     shell_quoted(dir + "/out"),
                  &out),
             0)
       << out;

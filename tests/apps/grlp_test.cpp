@@ -12,8 +12,6 @@
 namespace grl::testing {
 namespace {
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
 bool have_matplotlib() {
   std::string out;
   return run_command("/usr/bin/python3 -c 'import matplotlib'", &out) == 0;
@@ -50,10 +48,10 @@ TEST(Grlp, MeanAndConfidenceBandOverRuns) {
   const std::string dir = temp_dir("grlp");
   write_runs(dir + "/exp", 12);
   std::string out;
-  ASSERT_EQ(
-      run_command(source_path("scripts/grlp") + " --table " + quoted(dir + "/exp") + " 2>/dev/null",
-                  &out),
-      0)
+  ASSERT_EQ(run_command(source_path("scripts/grlp") + " --table " + shell_quoted(dir + "/exp") +
+                            " 2>/dev/null",
+                        &out),
+            0)
       << out;
   EXPECT_NE(out.find("# x mean low high (runs: 3)"), std::string::npos) << out;
   const auto rows = table(out);
@@ -83,7 +81,8 @@ TEST(Grlp, StepsAxisAndSingleRun) {
   std::string out;
   ASSERT_EQ(
       run_command(source_path("scripts/grlp") + " --table --x steps --y reward_per_second -o " +
-                      quoted(dir + "/one.svg") + " " + quoted(dir + "/exp-1.txt") + " 2>/dev/null",
+                      shell_quoted(dir + "/one.svg") + " " + shell_quoted(dir + "/exp-1.txt") +
+                      " 2>/dev/null",
                   &out),
       0)
       << out;
@@ -103,10 +102,12 @@ TEST(Grlp, BadInputsAreNamed) {
   const std::string dir = temp_dir("grlp_bad");
   std::ofstream(dir + "/bad-0.txt") << "# header\n1 2 three 4 5 6\n";
   std::string out;
-  EXPECT_NE(run_command(source_path("scripts/grlp") + " " + quoted(dir + "/bad-0.txt"), &out), 0);
+  EXPECT_NE(run_command(source_path("scripts/grlp") + " " + shell_quoted(dir + "/bad-0.txt"), &out),
+            0);
   EXPECT_NE(out.find("bad-0.txt:2: expected numbers, found '1 2 three 4 5 6'"), std::string::npos)
       << out;
-  EXPECT_NE(run_command(source_path("scripts/grlp") + " " + quoted(dir + "/missing"), &out), 0);
+  EXPECT_NE(run_command(source_path("scripts/grlp") + " " + shell_quoted(dir + "/missing"), &out),
+            0);
   EXPECT_NE(out.find("is neither a file nor the base name"), std::string::npos) << out;
 }
 

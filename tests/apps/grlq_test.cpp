@@ -12,10 +12,6 @@
 namespace grl::testing {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
 // The system interpreter starts fastest (a version manager's shim may take a second).
 const char* kPython = "$( [ -x /usr/bin/python3 ] && echo /usr/bin/python3 || echo python3 )";
 
@@ -209,6 +205,11 @@ TEST(Grlq, ReferenceDocumentationIsCurrent) {
   std::string out;
   ASSERT_EQ(run_command(binary_path("grlq") + " --markdown 2>/dev/null", &out), 0) << out;
   const std::string checked_in = read_file(source_path("docs/reference.md"));
+  const std::string disabled = GRL_DISABLED_ADDONS;
+  if (out != checked_in && !disabled.empty())
+    GTEST_SKIP()
+        << "docs/reference.md documents the build with every add-on; this build leaves out: "
+        << disabled;
   EXPECT_TRUE(out == checked_in)
       << "docs/reference.md does not match the types registered in this build. Regenerate it "
          "with\n  "

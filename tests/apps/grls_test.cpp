@@ -29,16 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using sweep::Sweep;
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
-std::string shq(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 std::string write(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;
   std::ofstream(path) << text;
@@ -306,7 +296,7 @@ TEST(GrlsLocal, RunsEveryPointAndSummarizesIndependentlyCheckedResults) {
   const std::string dir = temp_dir("grls_local");
   const std::string file = tiny_sweep(dir);
   int rc;
-  const std::string out = grls("-j 2 --plain " + shq(file), &rc);
+  const std::string out = grls("-j 2 --plain " + shell_quoted(file), &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_TRUE(contains(out, "Best point: **")) << out;
   const Sweep s = sweep::load(file);
@@ -346,9 +336,9 @@ TEST(GrlsLocal, RunsEveryPointAndSummarizesIndependentlyCheckedResults) {
   // A run's output is the output of grld itself with the run's seed and overrides.
   const sweep::Run& run = s.expanded[5];
   std::string cmd = binary_path("grld") + " -q -s " + std::to_string(run.seed);
-  for (const auto& b : s.base) cmd += " " + shq(b);
+  for (const auto& b : s.base) cmd += " " + shell_quoted(b);
   for (const auto& [path, value] : s.overrides(run)) {
-    cmd += " " + shq(path + "=" + (path == "experiment/output" ? dir + "/again" : value));
+    cmd += " " + shell_quoted(path + "=" + (path == "experiment/output" ? dir + "/again" : value));
   }
   std::string grld_out;
   ASSERT_EQ(run_command(cmd, &grld_out), 0) << grld_out;
@@ -359,11 +349,11 @@ TEST(GrlsLocal, RunsEveryPointAndSummarizesIndependentlyCheckedResults) {
 TEST(GrlsLocal, OneCoreTwoCoresAndInProcessGiveTheSameSummary) {
   const std::string a = temp_dir("grls_j1"), b = temp_dir("grls_j2"), c = temp_dir("grls_inproc");
   int rc;
-  std::string out = grls("-j 1 --plain -q " + shq(tiny_sweep(a)), &rc);
+  std::string out = grls("-j 1 --plain -q " + shell_quoted(tiny_sweep(a)), &rc);
   ASSERT_EQ(rc, 0) << out;
-  out = grls("-j 2 --plain -q " + shq(tiny_sweep(b)), &rc);
+  out = grls("-j 2 --plain -q " + shell_quoted(tiny_sweep(b)), &rc);
   ASSERT_EQ(rc, 0) << out;
-  out = grls("-j 2 --plain -q --in-process " + shq(tiny_sweep(c)), &rc);
+  out = grls("-j 2 --plain -q --in-process " + shell_quoted(tiny_sweep(c)), &rc);
   ASSERT_EQ(rc, 0) << out;
   const std::string sa = read_file(a + "/results/summary.csv");
   ASSERT_FALSE(sa.empty());
@@ -383,7 +373,7 @@ TEST(GrlsLocal, RerunSkipsCompleteRunsAndResumesAfterAKill) {
   // One run at a time, so that the kill lands in the middle of the sweep.
   int rc;
   // Longer runs (30 test episodes), so that the kill surely lands in the middle of the sweep.
-  std::string out = grls("-j 2 --plain -q " + shq(tiny_sweep(ref, 330)), &rc);
+  std::string out = grls("-j 2 --plain -q " + shell_quoted(tiny_sweep(ref, 330)), &rc);
   ASSERT_EQ(rc, 0) << out;
 
   const std::string file = tiny_sweep(dir, 330);
@@ -422,7 +412,7 @@ TEST(GrlsLocal, RerunSkipsCompleteRunsAndResumesAfterAKill) {
   ASSERT_GE(done, 3u);
   ASSERT_LT(done, s.expanded.size()) << "the sweep ended before the kill";
 
-  out = grls("-j 2 --plain -q " + shq(file), &rc);
+  out = grls("-j 2 --plain -q " + shell_quoted(file), &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_TRUE(contains(out, std::to_string(s.expanded.size() - done) + " to do")) << out;
   for (const auto& [id, t] : times) {
@@ -431,7 +421,7 @@ TEST(GrlsLocal, RerunSkipsCompleteRunsAndResumesAfterAKill) {
   EXPECT_EQ(read_file(dir + "/results/summary.csv"), read_file(ref + "/results/summary.csv"));
 
   // Nothing left: a third run does nothing and writes the same summary.
-  out = grls("--plain -q " + shq(file), &rc);
+  out = grls("--plain -q " + shell_quoted(file), &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_TRUE(contains(out, " 0 to do")) << out;
   EXPECT_EQ(read_file(dir + "/results/summary.csv"), read_file(ref + "/results/summary.csv"));
@@ -448,7 +438,7 @@ TEST(GrlsLocal, AFailedRunIsRecordedAndDoesNotStopTheOthers) {
                                      "runs: 2\nresults: " +
                                      dir + "/results\n");
   int rc;
-  const std::string out = grls("-j 2 --plain " + shq(file), &rc);
+  const std::string out = grls("-j 2 --plain " + shell_quoted(file), &rc);
   EXPECT_EQ(rc, 3) << out;
   const Sweep s = sweep::load(file);
   for (const auto& r : s.expanded) {
@@ -473,7 +463,8 @@ TEST(GrlsSlurm, DryRunPrintsTheArrayScriptAndSubmitsNothing) {
   const std::string dir = temp_dir("grls_slurm_dry");
   int rc;
   const std::string out =
-      grls("--slurm --chunk 3 --dry-run --sbatch=--partition=grls " + shq(tiny_sweep(dir)), &rc);
+      grls("--slurm --chunk 3 --dry-run --sbatch=--partition=grls " + shell_quoted(tiny_sweep(dir)),
+           &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_TRUE(contains(out, "#SBATCH --array=0-2\n")) << out;  // 8 runs in chunks of 3
   EXPECT_TRUE(contains(out, "--task \"$SLURM_ARRAY_TASK_ID\"")) << out;
@@ -485,7 +476,8 @@ TEST(GrlsSlurm, ASingleNodeClusterGivesTheLocalSummary) {
   const std::string script = source_path("tests/apps/slurm_local.sh");
   const std::string cluster = temp_dir("grls_slurm_cluster");
   std::string conf;
-  const int start = run_command("sh " + shq(script) + " start " + shq(cluster) + " 2>&1", &conf);
+  const int start = run_command(
+      "sh " + shell_quoted(script) + " start " + shell_quoted(cluster) + " 2>&1", &conf);
   if (start == 77) GTEST_SKIP() << "Slurm is not installed: " << conf;
   struct Stop {
     std::string cmd;
@@ -493,18 +485,18 @@ TEST(GrlsSlurm, ASingleNodeClusterGivesTheLocalSummary) {
       std::string ignored;
       run_command(cmd, &ignored);
     }
-  } stop{"sh " + shq(script) + " stop " + shq(cluster)};
+  } stop{"sh " + shell_quoted(script) + " stop " + shell_quoted(cluster)};
   ASSERT_EQ(start, 0) << conf << read_file(cluster + "/slurmctld.log")
                       << read_file(cluster + "/slurmd.log");
   conf = text::trim(conf);
 
   const std::string ref = temp_dir("grls_slurm_ref"), dir = temp_dir("grls_slurm");
   int rc;
-  std::string out = grls("-j 2 --plain -q " + shq(tiny_sweep(ref)), &rc);
+  std::string out = grls("-j 2 --plain -q " + shell_quoted(tiny_sweep(ref)), &rc);
   ASSERT_EQ(rc, 0) << out;
   out.clear();
-  rc = run_command("SLURM_CONF=" + shq(conf) + " " + binary_path("grls") +
-                       " --slurm --chunk 3 --wait --plain -q " + shq(tiny_sweep(dir)),
+  rc = run_command("SLURM_CONF=" + shell_quoted(conf) + " " + binary_path("grls") +
+                       " --slurm --chunk 3 --wait --plain -q " + shell_quoted(tiny_sweep(dir)),
                    &out);
   ASSERT_EQ(rc, 0) << out << read_file(cluster + "/slurmctld.log");
   EXPECT_TRUE(contains(out, "as 3 array tasks")) << out;
@@ -521,11 +513,11 @@ TEST(GrlsMpi, OpenMpiRanksGiveTheLocalSummary) {
   if (run_command("command -v mpirun", &which) != 0) GTEST_SKIP() << "mpirun not found";
   const std::string ref = temp_dir("grls_mpi_ref"), dir = temp_dir("grls_mpi");
   int rc;
-  std::string out = grls("-j 2 --plain -q " + shq(tiny_sweep(ref)), &rc);
+  std::string out = grls("-j 2 --plain -q " + shell_quoted(tiny_sweep(ref)), &rc);
   ASSERT_EQ(rc, 0) << out;
   out.clear();
-  rc = run_command("mpirun --oversubscribe --allow-run-as-root -np 3 " + binary_path("grls") +
-                       " --mpi --plain -q " + shq(tiny_sweep(dir)),
+  rc = run_command(without_leak_check() + "mpirun --oversubscribe --allow-run-as-root -np 3 " +
+                       binary_path("grls") + " --mpi --plain -q " + shell_quoted(tiny_sweep(dir)),
                    &out);
   if (contains(out, "built without MPI")) GTEST_SKIP() << out;
   ASSERT_EQ(rc, 0) << out;

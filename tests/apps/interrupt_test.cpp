@@ -16,16 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 std::vector<std::vector<std::string>> rows_of(const std::string& file) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(read_file(file));
@@ -40,7 +30,7 @@ std::vector<std::vector<std::string>> rows_of(const std::string& file) {
 }
 
 const std::string& reference() {
-  static const std::string path = quoted(source_path("cfg/pendulum/sarsa_tc.yaml"));
+  static const std::string path = shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml"));
   return path;
 }
 
@@ -50,11 +40,15 @@ const std::string& reference() {
 std::string run_and_signal(const std::string& dir, const std::string& args,
                            const std::string& file, int lines, const std::string& signal) {
   const std::string script =
-      "cd " + quoted(dir) + " && " + binary_path("grld") + " " + args +
+      "cd " + shell_quoted(dir) + " && " + binary_path("grld") + " " + args +
       " > log 2>&1 & pid=$!; i=0; "
-      "while [ $i -lt 1200 ] && ! { [ -f " + quoted(file) + " ] && [ $(wc -l < " + quoted(file) +
-      ") -ge " + std::to_string(lines) + " ]; }; do sleep 0.05; i=$((i+1)); done; "
-      "kill -" + signal + " $pid; j=0; while kill -0 $pid 2>/dev/null && [ $j -lt 200 ]; do "
+      "while [ $i -lt 1200 ] && ! { [ -f " +
+      shell_quoted(file) + " ] && [ $(wc -l < " + shell_quoted(file) + ") -ge " +
+      std::to_string(lines) +
+      " ]; }; do sleep 0.05; i=$((i+1)); done; "
+      "kill -" +
+      signal +
+      " $pid; j=0; while kill -0 $pid 2>/dev/null && [ $j -lt 200 ]; do "
       "sleep 0.05; j=$((j+1)); done; kill -KILL $pid 2>/dev/null; wait $pid; echo status=$?";
   std::string out;
   run_command(script, &out);
@@ -117,24 +111,24 @@ TEST(Interrupt, KilledRunResumesFromItsLastSave) {
   // Resume: a new process loads the last save and tests it at once (another seed: the greedy
   // test does not depend on it); it repeats the test episode the save was made after.
   std::string log;
-  ASSERT_EQ(run_command("cd " + quoted(dir) + " && " + binary_path("grld") + " -q -s 9 " +
-                            reference() + " experiment/trials=1 experiment/test_interval=0 " +
-                            quoted("experiment/load_file=out-run$run-trial" +
-                                   std::to_string(last)) +
-                            " experiment/output=resumed",
-                        &log),
+  ASSERT_EQ(run_command(
+                "cd " + shell_quoted(dir) + " && " + binary_path("grld") + " -q -s 9 " +
+                    reference() + " experiment/trials=1 experiment/test_interval=0 " +
+                    shell_quoted("experiment/load_file=out-run$run-trial" + std::to_string(last)) +
+                    " experiment/output=resumed",
+                &log),
             0)
       << log;
   const auto resumed = rows_of(dir + "/resumed-0.txt");
   ASSERT_EQ(resumed.size(), 1u);
   EXPECT_EQ(resumed[0][2], rows[reported][2]) << "the resumed policy is not the saved one";
   // And learning continues from it: a longer resumed run writes complete lines.
-  ASSERT_EQ(run_command("cd " + quoted(dir) + " && " + binary_path("grld") + " -q -s 4 " +
-                            reference() + " experiment/trials=6 experiment/test_interval=1 " +
-                            quoted("experiment/load_file=out-run$run-trial" +
-                                   std::to_string(last)) +
-                            " experiment/output=continued",
-                        &log),
+  ASSERT_EQ(run_command(
+                "cd " + shell_quoted(dir) + " && " + binary_path("grld") + " -q -s 4 " +
+                    reference() + " experiment/trials=6 experiment/test_interval=1 " +
+                    shell_quoted("experiment/load_file=out-run$run-trial" + std::to_string(last)) +
+                    " experiment/output=continued",
+                &log),
             0)
       << log;
   EXPECT_EQ(rows_of(dir + "/continued-0.txt").size(), 3u);

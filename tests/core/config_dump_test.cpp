@@ -10,10 +10,6 @@
 namespace grl::testing {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
 std::string dump_of_text(const std::string& yaml) {
   // The dump carries its seed: no seed from the "command line" here.
   ConfigTree tree;

@@ -15,10 +15,6 @@ Vector vec(std::initializer_list<double> xs) {
   return v;
 }
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
 Vector values_of(const std::string& expression) {
   auto tree = build("p: {type: testing/probe, values: \"" + expression + "\"}");
   return tree->get<Probe>("p")->values;

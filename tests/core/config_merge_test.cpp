@@ -13,10 +13,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
 std::unique_ptr<ConfigTree> tree_of(std::initializer_list<std::string> arguments) {
   ConfigTree::Options options;
   options.seed_given = true;

@@ -17,10 +17,6 @@ Vector vec(std::initializer_list<double> xs) {
   return v;
 }
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
 // The agent of cfg/pendulum/sarsa_tc.yaml, with both reference styles.
 constexpr const char* kAgent = R"(
 experiment:

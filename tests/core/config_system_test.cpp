@@ -10,10 +10,6 @@
 namespace grl::testing {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
 constexpr const char* kEnvironment = R"(
 env:
   type: environment/modeled

@@ -10,10 +10,6 @@
 namespace grl::testing {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
 std::string resolve_error(const std::string& name) {
   try {
     Registry::instance().resolve(name);

@@ -11,10 +11,6 @@
 namespace grl::testing {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
 constexpr const char* kProbes = R"(
 shared: {type: testing/probe}
 p:

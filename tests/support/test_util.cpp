@@ -34,6 +34,18 @@ std::string source_path(const std::string& relative) { return std::string(GRL_SO
 
 std::string binary_path(const std::string& name) { return std::string(GRL_BIN_DIR) + "/" + name; }
 
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+std::string shell_quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string without_leak_check() { return "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" "; }
+
 int run_command(const std::string& command, std::string* output) {
   output->clear();
   FILE* pipe = popen((command + " 2>&1").c_str(), "r");

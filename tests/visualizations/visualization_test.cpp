@@ -40,10 +40,6 @@ class FunctionMapping : public Mapping {
 };
 GRL_REGISTER_TYPE(FunctionMapping, "mapping/test/function", "Known functions (test only)");
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
 struct Mean {
   double r = 0, g = 0, b = 0;
 };

@@ -18,8 +18,6 @@
 namespace grl::testing {
 namespace {
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
 // The configuration a cfg/visualization file is meant for, from its "#   grld cfg/...
 // cfg/visualization/x.yaml" line.
 std::string base_config(const std::string& overlay) {
@@ -59,9 +57,9 @@ TEST(Visualizer, EverySampleConfigurationRendersPictures) {
     const std::string dir = temp_dir("vis_" + entry.path().stem().string());
     std::string out;
     const int status = run_command(
-        binary_path("grld") + " --quiet " + quoted(source_path(base)) + " " + quoted(overlay) +
-            " experiment/trials=2 experiment/rate=1000 experiment/output=" + quoted(dir + "/out") +
-            " visualizer/output=" + quoted(dir + "/pics"),
+        binary_path("grld") + " --quiet " + shell_quoted(source_path(base)) + " " +
+            shell_quoted(overlay) + " experiment/trials=2 experiment/rate=1000 experiment/output=" +
+            shell_quoted(dir + "/out") + " visualizer/output=" + shell_quoted(dir + "/pics"),
         &out);
     ASSERT_EQ(status, 0) << out;
     std::vector<std::string> pictures;
@@ -84,10 +82,11 @@ TEST(Visualizer, PendulumValueFieldShowsTheLearnedValues) {
   const std::string dir = temp_dir("vis_value");
   std::string out;
   ASSERT_EQ(run_command(binary_path("grld") + " --quiet " +
-                            quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
-                            quoted(source_path("cfg/visualization/pendulum.yaml")) +
+                            shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+                            shell_quoted(source_path("cfg/visualization/pendulum.yaml")) +
                             " experiment/trials=60 visualizer/interval=0 experiment/output=" +
-                            quoted(dir + "/out") + " visualizer/output=" + quoted(dir + "/pics"),
+                            shell_quoted(dir + "/out") +
+                            " visualizer/output=" + shell_quoted(dir + "/pics"),
                         &out),
             0)
       << out;
@@ -122,15 +121,18 @@ TEST(Visualizer, DrawingDoesNotChangeLearningResults) {
   // at the learning loop's pause points, so every number of the run is unchanged.
   const std::string dir = temp_dir("vis_determinism");
   const std::string common = binary_path("grld") + " --quiet " +
-                             quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) +
+                             shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) +
                              " experiment/trials=40";
   std::string out;
-  ASSERT_EQ(run_command(common + " experiment/output=" + quoted(dir + "/plain"), &out), 0) << out;
-  ASSERT_EQ(run_command(common + " " + quoted(source_path("cfg/visualization/pendulum.yaml")) +
-                            " visualizer/interval=0.01 value/points=256 experiment/output=" +
-                            quoted(dir + "/drawn") + " visualizer/output=" + quoted(dir + "/pics"),
-                        &out),
-            0)
+  ASSERT_EQ(run_command(common + " experiment/output=" + shell_quoted(dir + "/plain"), &out), 0)
+      << out;
+  ASSERT_EQ(
+      run_command(common + " " + shell_quoted(source_path("cfg/visualization/pendulum.yaml")) +
+                      " visualizer/interval=0.01 value/points=256 experiment/output=" +
+                      shell_quoted(dir + "/drawn") +
+                      " visualizer/output=" + shell_quoted(dir + "/pics"),
+                  &out),
+      0)
       << out;
   const std::string plain = without_wall_time(read_file(dir + "/plain-0.txt"));
   EXPECT_FALSE(plain.empty());
@@ -143,11 +145,12 @@ TEST(Visualizer, NumberedFramesAreWrittenWhileLearningRuns) {
   // 8 episodes of 100 steps at 200 Hz take 4 s: at 0.5 s per picture, several frames.
   ASSERT_EQ(
       run_command(
-          binary_path("grld") + " --quiet " + quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) +
-              " " + quoted(source_path("cfg/visualization/pendulum.yaml")) +
+          binary_path("grld") + " --quiet " +
+              shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+              shell_quoted(source_path("cfg/visualization/pendulum.yaml")) +
               " experiment/trials=8 experiment/rate=200 visualizer/interval=0.5 visualizer/frames=1"
               " experiment/output=" +
-              quoted(dir + "/out") + " visualizer/output=" + quoted(dir + "/pics"),
+              shell_quoted(dir + "/out") + " visualizer/output=" + shell_quoted(dir + "/pics"),
           &out),
       0)
       << out;
@@ -227,18 +230,20 @@ TEST(Visualizer, GlutWindowUnderXvfbShowsThePendulum) {
          "Xvfb :$d -screen 0 1024x480x24 -br -nolisten tcp >/dev/null 2>&1 & xvfb=$!\n"
          "for i in $(seq 50); do [ -e /tmp/.X11-unix/X$d ] && break; sleep 0.1; done\n"
          "DISPLAY=:$d " +
-             binary_path("grld") + " --quiet " + quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) +
-             " " + quoted(source_path("cfg/visualization/pendulum_glut.yaml")) +
-             " experiment/trials=5 experiment/rate=100 experiment/output=" + quoted(dir + "/out") +
+             without_leak_check() + binary_path("grld") + " --quiet " +
+             shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+             shell_quoted(source_path("cfg/visualization/pendulum_glut.yaml")) +
+             " experiment/trials=5 experiment/rate=100 experiment/output=" +
+             shell_quoted(dir + "/out") +
              " & grld=$!\n"
              "sleep 3\n"
              "xwd -root -silent -display :$d > " +
-             quoted(dir + "/shot.xwd") +
+             shell_quoted(dir + "/shot.xwd") +
              "; shot=$?\n"
              "wait $grld; status=$?\n"
              "kill $xvfb; wait $xvfb 2>/dev/null\n"
              "[ $shot -eq 0 ] && exit $status || exit 90\n";
-  ASSERT_EQ(run_command("sh " + quoted(script), &out), 0) << out;
+  ASSERT_EQ(run_command("sh " + shell_quoted(script), &out), 0) << out;
   Screenshot shot;
   const std::string xwd = read_file(dir + "/shot.xwd");
   ASSERT_TRUE(parse_xwd(xwd, &shot)) << xwd.size() << " bytes; " << out;

@@ -51,6 +51,28 @@ class RegulatorTask : public Task {
   Cost function_ = Cost::kQuadratic, r_function_ = Cost::kQuadratic;
 };
 
+// A regulator of a two-link system (acrobot, two-link manipulator): state
+// [angle1, angle2, velocity1, velocity2, time], with both angles wrapped into [-pi, pi) for the
+// observation and the reward.
+class TwoLinkRegulatorTask : public RegulatorTask {
+ public:
+  void observe(const Vector& state, Observation* obs, int* terminal) const override;
+  void evaluate(const Vector& state, const Vector& action, const Vector& next,
+                double* reward) const override;
+
+ protected:
+  // RegulatorTask::configure for `actions` torques, then provides the observation bounds
+  // [-pi, pi] x [-pi, pi] x [-velocity_max, velocity_max]^2 and the action bounds.
+  void configure_two_link(Configuration& config, Eigen::Index actions, const char* system,
+                          double velocity1_max, double velocity2_max, const Vector& action_min,
+                          const Vector& action_max);
+
+ private:
+  static void normalize(const Vector& state, Vector* out);
+  const char* system_ = "two-link system";
+  mutable Vector scratch_;
+};
+
 // Helpers shared by tasks.
 // Angle wrapped into [0, 2pi).
 double wrap_positive(double angle);
