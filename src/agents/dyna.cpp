@@ -25,6 +25,7 @@
 
 #include "grl/agents/agent.h"
 #include "grl/core/component.h"
+#include "grl/core/pause.h"
 #include "grl/observation_models/observation_model.h"
 #include "grl/policies/policy.h"
 #include "grl/predictors/predictor.h"
@@ -163,7 +164,10 @@ class DynaAgent : public Agent {
   // Synchronous planning: a fresh simulated episode of planning_steps model steps.
   void plan() {
     planning_ = false;
-    for (int64_t i = 0; i < planning_steps_; ++i) planning_step();
+    for (int64_t i = 0; i < planning_steps_; ++i) {
+      planning_step();
+      inner_pause_point();  // (the planning threads of threads > 0 hold no learning scope)
+    }
   }
 
   void begin_planning_episode() {

@@ -16,6 +16,7 @@
 
 #include "grl/core/io.h"
 #include "grl/core/log.h"
+#include "grl/core/pause.h"
 #include "grl/core/text.h"
 #include "grl/experiments/experiment.h"
 #include "grl/policies/policy.h"
@@ -65,6 +66,7 @@ class ApproxTestExperiment : public Experiment {
   }
 
   Vector run() override {
+    const LearningScope learning;  // visualizers read the representation only at pause points
     reset(0);
     Vector x(input_min_.size()), target, approx;
     Projection p;
@@ -73,6 +75,7 @@ class ApproxTestExperiment : public Experiment {
       mapping_->read(x, &target);
       projector_->project(x, &p);
       representation_->write(p, target, 1.0);
+      pause_point();  // one training sample is a step
     }
     representation_->finalize();
 
@@ -111,6 +114,7 @@ class ApproxTestExperiment : public Experiment {
       } else {
         std::cout << line.str();
       }
+      pause_point();
     }
     if (out.is_open()) out.commit();
     rmse_ = count ? std::sqrt(squared / static_cast<double>(count)) : 0.0;

@@ -23,6 +23,7 @@
 #include "grl/agents/agent.h"
 #include "grl/core/component.h"
 #include "grl/core/io.h"
+#include "grl/core/pause.h"
 #include "grl/core/stop.h"
 #include "grl/core/text.h"
 #include "grl/core/tree.h"
@@ -96,6 +97,7 @@ class BatchLearningExperiment : public Experiment {
   }
 
   Vector run() override {
+    const LearningScope learning;  // visualizers read the models only at pause points
     if (!output_.empty() && tree() != nullptr) {
       ensure_parent_directory(output_);
       write_file_atomically(output_ + identity_ + ".yaml", tree()->dump());
@@ -137,7 +139,10 @@ class BatchLearningExperiment : public Experiment {
     progress.runs = runs_;
     progress.episodes = batches_;
     for (int64_t bb = 0; (batches_ == 0 || bb < batches_) && !stop_requested(); ++bb) {
-      for (int64_t ii = 0; ii < batch_size_; ++ii) learn_random_transition();
+      for (int64_t ii = 0; ii < batch_size_; ++ii) {
+        learn_random_transition();
+        pause_point();  // one learned transition is a step
+      }
       predictor_->finalize();
       double reward = 0, time = 0;
       test_episode(&reward, &time);
@@ -232,6 +237,7 @@ class BatchLearningExperiment : public Experiment {
       } else {
         test_agent_->step(step_time, obs_, reward, &action_);
       }
+      pause_point();
       if (rate_ > 0) {
         next_tick += std::chrono::microseconds(1000000 / rate_);
         std::this_thread::sleep_until(next_tick);

@@ -206,7 +206,6 @@ class OnlineLearningExperiment : public Experiment {
     int terminal = kContinue;
     auto next_tick = Clock::now();
     for (int64_t k = 1; terminal == kContinue && !stop_requested(); ++k) {
-      pause_point();
       action_->set(act_.v);
       double reward = 0;
       const double tau = environment_->step(act_.v, &obs_, &reward, &terminal);
@@ -224,6 +223,7 @@ class OnlineLearningExperiment : public Experiment {
         }
       }
       if (test == 0) ++*ss;
+      pause_point();  // the step is over: visualizers may read the models
       if (rate_ > 0) {
         next_tick += std::chrono::microseconds(1000000 / rate_);
         std::this_thread::sleep_until(next_tick);

@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "grl/core/io.h"
+#include "grl/core/pause.h"
 #include "grl/core/text.h"
 #include "grl/discretizers/discretizer.h"
 #include "grl/predictors/predictor.h"
@@ -223,6 +224,7 @@ class FqiPredictor : public FittedQBase {
       for (size_t i = 0; i < store_.size(); ++i) write(store_[i], y[i]);
       representation_->finalize();
       ++rounds;
+      inner_pause_point();  // a round is complete: the Q function may be read
     }
     return rounds;
   }

@@ -5,6 +5,7 @@
 // current simulated observation.
 #include "grl/agents/agent.h"
 #include "grl/core/component.h"
+#include "grl/core/pause.h"
 #include "grl/observation_models/observation_model.h"
 #include "grl/signals/signal.h"
 #include "grl/solvers/solver.h"
@@ -51,6 +52,7 @@ class AgentSolver : public Solver {
       ++t;
       if (next_.v.size() == 0) {
         running = false;
+        inner_pause_point();
         continue;
       }
       if (terminal == 2) {
@@ -61,6 +63,7 @@ class AgentSolver : public Solver {
       }
       obs_.v.swap(next_.v);
       state_->set(obs_.v);
+      inner_pause_point();
     }
     return true;
   }

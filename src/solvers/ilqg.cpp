@@ -33,6 +33,7 @@
 #include <cmath>
 
 #include "grl/core/component.h"
+#include "grl/core/pause.h"
 #include "grl/observation_models/observation_model.h"
 #include "grl/policies/sample_feedback.h"
 #include "grl/signals/signal.h"
@@ -178,6 +179,7 @@ class IlqgSolver : public Solver {
     bool derivatives = true;
     iterations_done_ = 0;
     for (int it = 0; it < iterations_; ++it) {
+      inner_pause_point();  // between iterations the trajectory and gains are consistent
       iterations_done_ = it + 1;
       if (derivatives && !differentiate()) throw NumericError(path(), "the model cannot be linearised along the trajectory");
       derivatives = false;

@@ -2,6 +2,7 @@
 // (predictor/full/*) over all points of the state discretizer, in the discretizer's order.
 // `parallel` is accepted for compatibility with the reference; the representations here are not
 // reentrant, so the backups always run one after the other (Gauss-Seidel order).
+#include "grl/core/pause.h"
 #include "grl/discretizers/discretizer.h"
 #include "grl/predictors/full.h"
 #include "grl/solvers/solver.h"
@@ -29,7 +30,10 @@ class ViSolver : public Solver {
     for (int64_t s = 0; s < sweeps_; ++s) {
       const std::vector<Vector>& points = discretizer_->options(Vector());
       change_ = 0;
-      for (const Vector& p : points) change_ = std::max(change_, predictor_->backup(p));
+      for (const Vector& p : points) {
+        change_ = std::max(change_, predictor_->backup(p));
+        inner_pause_point();
+      }
     }
     return true;
   }
