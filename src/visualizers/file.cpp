@@ -1,5 +1,6 @@
 // visualizer/file: renders every visualization to PNG files without a display (servers, tests),
-// in its own thread every `interval` seconds and once more whenever a learning loop ends.
+// in its own thread every `interval` seconds, in the learning thread every `steps` steps (at the
+// learning loop's pause points: reproducible), and once more whenever a learning loop ends.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,7 +22,14 @@ class FileVisualizer : public Visualizer {
     config->push_back(CRP::Str(
         "output", "Directory of the pictures (<title>.png per visualization)", "visualizations"));
     config->push_back(
-        CRP::Double("interval", "Seconds between pictures (0 = only when learning ends)", 1.0)
+        CRP::Double("interval",
+                    "Seconds between pictures drawn in the visualizer's thread (0 = none)", 1.0)
+            .min(0));
+    config->push_back(
+        CRP::Int("steps",
+                 "Steps between pictures drawn in the learning thread at its pause points "
+                 "(reproducible; 0 = none)",
+                 0)
             .min(0));
     config->push_back(
         CRP::Int("height",
@@ -36,18 +44,22 @@ class FileVisualizer : public Visualizer {
   void configure(Configuration& config) override {
     output_ = config.get<std::string>("output");
     interval_ = config.get<double>("interval");
+    steps_ = config.get<int64_t>("steps");
     height_ = config.get<int>("height");
     frames_ = config.get<int>("frames") != 0;
+    // The directory is made with the first picture, so that loading a configuration (grld
+    // --dry-run, the configurator's validation) leaves no trace.
     std::error_code ec;
-    if (!output_.empty()) std::filesystem::create_directories(output_, ec);
-    if (ec)
-      throw ConfigError("cannot create output directory '" + output_ + "': " + ec.message(),
-                        path());
+    if (!output_.empty() && std::filesystem::exists(output_, ec) &&
+        !std::filesystem::is_directory(output_, ec))
+      throw ConfigError("output '" + output_ + "' exists and is not a directory", path());
     hook_ = add_learning_end_hook([this] { render_all(true); });
+    if (steps_ > 0) step_hook_ = add_step_hook(steps_, [this] { render_all(true); });
     if (interval_ > 0) thread_ = std::thread([this] { loop(); });
   }
 
   ~FileVisualizer() override {
+    if (step_hook_) remove_step_hook(step_hook_);
     if (hook_) remove_learning_end_hook(hook_);
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -70,6 +82,15 @@ class FileVisualizer : public Visualizer {
 
   void render_all(bool fresh) {
     std::lock_guard<std::mutex> lock(render_);
+    if (!made_directory_ && !output_.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(output_, ec);
+      if (ec) {
+        log::warning(path(), "cannot create output directory '" + output_ + "': " + ec.message());
+        return;
+      }
+      made_directory_ = true;
+    }
     ++frame_;
     visualization_hub::for_each([&](Visualization& v) {
       try {
@@ -91,15 +112,17 @@ class FileVisualizer : public Visualizer {
 
   std::string output_;
   double interval_ = 1;
-  int height_ = 400, frame_ = 0, hook_ = 0;
-  bool frames_ = false, stop_ = false;
+  int64_t steps_ = 0;
+  int height_ = 400, frame_ = 0, hook_ = 0, step_hook_ = 0;
+  bool frames_ = false, stop_ = false, made_directory_ = false;
   std::mutex mutex_, render_;
   std::condition_variable wake_;
   std::thread thread_;
 };
 
 GRL_REGISTER_TYPE(FileVisualizer, "visualizer/file",
-                  "Visualizer writing PNG pictures of every visualization");
+                  "Visualizer writing PNG pictures of every visualization, on a clock or every "
+                  "N steps");
 
 }  // namespace
 }  // namespace grl

@@ -3,6 +3,7 @@
 // window whose screenshot shows the pendulum.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -159,6 +160,150 @@ TEST(Visualizer, NumberedFramesAreWrittenWhileLearningRuns) {
     frames += name.rfind("visualization-", 0) == 0;
   }
   EXPECT_GE(frames, 3);
+}
+
+// The numbered frames <prefix>-NNNNNN.png of a directory, in order.
+std::vector<std::string> frames_of(const std::string& dir, const std::string& prefix) {
+  std::vector<std::string> names;
+  for (const auto& p : std::filesystem::directory_iterator(dir)) {
+    const std::string name = p.path().filename().string();
+    if (std::regex_match(name, std::regex(prefix + R"(-\d{6}\.png)"))) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Column `column` (0-based) of every data line of an output file.
+std::vector<double> column_of(const std::string& file, int column) {
+  std::vector<double> values;
+  std::istringstream in(read_file(file));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    double v = 0;
+    for (int i = 0; i <= column && fields >> v; ++i) {
+    }
+    values.push_back(v);
+  }
+  return values;
+}
+
+std::string frame_name(const std::string& prefix, int n) {
+  char number[16];
+  std::snprintf(number, sizeof(number), "-%06d.png", n);
+  return prefix + number;
+}
+
+// Pictures of the pendulum and of its value function, every 150 control steps in the learning
+// thread (no wall-clock renders).
+const char* kStepOverlay = R"(visualizer:
+  type: visualizer/file
+  interval: 0
+  steps: 150
+  frames: 1
+  height: 120
+visualization:
+  type: visualization/pendulum
+  state: experiment/environment/state
+value:
+  type: visualization/field/policy/value
+  policy: experiment/test_agent/policy
+  field_dims: [0, 1]
+  points: 256
+  state: experiment/state
+)";
+
+TEST(Visualizer, StepFramesAreTheSameInEveryRun) {
+  const std::string dir = temp_dir("vis_steps");
+  std::ofstream(dir + "/steps.yaml") << kStepOverlay;
+  // Every episode reported (no tests), so the output's Steps column counts all control steps.
+  const auto run = [&](const std::string& name) {
+    std::string out;
+    EXPECT_EQ(run_command(binary_path("grld") + " --quiet " +
+                              quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+                              quoted(dir + "/steps.yaml") +
+                              " experiment/trials=5 experiment/test_interval=-1 experiment/output=" +
+                              quoted(dir + "/" + name) + " visualizer/output=" +
+                              quoted(dir + "/" + name + "-pics"),
+                          &out),
+              0)
+        << out;
+  };
+  run("a");
+  run("b");
+  const std::vector<double> steps = column_of(dir + "/a-0.txt", 1);
+  ASSERT_EQ(steps.size(), 5u);
+  const int total = static_cast<int>(steps.back());
+  EXPECT_GT(total, 300);
+  // A frame after every 150 steps, and one when learning ends.
+  const size_t expected = static_cast<size_t>(total / 150 + 1);
+  for (const std::string prefix : {"visualization", "value"}) {
+    SCOPED_TRACE(prefix);
+    const std::vector<std::string> a = frames_of(dir + "/a-pics", prefix);
+    ASSERT_EQ(a.size(), expected);
+    EXPECT_EQ(a.front(), frame_name(prefix, 1));
+    EXPECT_EQ(a.back(), frame_name(prefix, static_cast<int>(expected)));
+    EXPECT_EQ(frames_of(dir + "/b-pics", prefix), a);
+    for (const std::string& name : a) {
+      const std::string png = read_file(dir + "/a-pics/" + name);
+      EXPECT_FALSE(png.empty()) << name;
+      EXPECT_TRUE(png == read_file(dir + "/b-pics/" + name)) << name << " differs between runs";
+    }
+  }
+  // The frames show different moments: the pendulum moves between the first two.
+  EXPECT_NE(read_file(dir + "/a-pics/" + frame_name("visualization", 1)),
+            read_file(dir + "/a-pics/" + frame_name("visualization", 2)));
+}
+
+TEST(Visualizer, BatchLearningIsShownWhileItLearns) {
+  // The value field of the policy after every 2500 learned transitions (pause points of
+  // experiment/batch_learning): the frames of one run differ, as learning goes on between them,
+  // and the run's results are those of a run without pictures.
+  const std::string dir = temp_dir("vis_batch");
+  std::ofstream(dir + "/batch.yaml") << R"(visualizer:
+  type: visualizer/file
+  interval: 0
+  steps: 2500
+  frames: 1
+  height: 100
+value:
+  type: visualization/field/policy/value
+  policy: experiment/predictor/policy
+  field_dims: [0, 1]
+  points: 256
+  state: experiment/state
+)";
+  const std::string common = binary_path("grld") + " --quiet " +
+                             quoted(source_path("cfg/pendulum/batch_q_tc.yaml")) +
+                             " experiment/batches=2 experiment/batch_size=5000"
+                             " experiment/predictor/policy/projector/memory=65536";
+  std::string out;
+  ASSERT_EQ(run_command(common + " experiment/output=" + quoted(dir + "/plain"), &out), 0) << out;
+  ASSERT_EQ(run_command(common + " " + quoted(dir + "/batch.yaml") + " experiment/output=" +
+                            quoted(dir + "/drawn") + " visualizer/output=" + quoted(dir + "/pics"),
+                        &out),
+            0)
+      << out;
+  const std::string plain = read_file(dir + "/plain-0.txt");
+  EXPECT_FALSE(plain.empty());
+  EXPECT_EQ(plain, read_file(dir + "/drawn-0.txt"));
+  // Steps: 10000 learned transitions and the test episodes (discrete time: their time is their
+  // number of steps).
+  const std::vector<double> test_steps = column_of(dir + "/drawn-0.txt", 3);
+  ASSERT_EQ(test_steps.size(), 2u);
+  const int total = 10000 + static_cast<int>(test_steps[0] + test_steps[1]);
+  const std::vector<std::string> frames = frames_of(dir + "/pics", "value");
+  ASSERT_EQ(frames.size(), static_cast<size_t>(total / 2500 + 1));
+  std::set<std::string> distinct;
+  for (const std::string& name : frames) {
+    Picture p;
+    ASSERT_TRUE(load_png(dir + "/pics/" + name, &p)) << name;
+    EXPECT_GE(p.colours(), 3u) << name << " is (nearly) blank";
+    distinct.insert(read_file(dir + "/pics/" + name));
+  }
+  // Frames 1 to 4 come from inside the learning loop (after 2500, 5000, 7500 and 10000 steps),
+  // each with more transitions learned than the one before.
+  EXPECT_GE(distinct.size(), 4u);
 }
 
 // XWD screenshot (xwd -root): counts pixels near an RGB colour.
