@@ -10,9 +10,9 @@ namespace {
 struct Gate {
   std::mutex mutex;
   std::condition_variable changed;
-  int active = 0;    // threads running a learning loop
-  int paused = 0;    // of which parked at a pause point (or running step hooks)
-  int readers = 0;   // ModelAccess objects waiting or held
+  int active = 0;   // threads running a learning loop
+  int paused = 0;   // of which parked at a pause point (or running step hooks)
+  int readers = 0;  // ModelAccess objects waiting or held
   bool held = false;
 };
 

@@ -219,14 +219,15 @@ TEST(Visualizer, StepFramesAreTheSameInEveryRun) {
   // Every episode reported (no tests), so the output's Steps column counts all control steps.
   const auto run = [&](const std::string& name) {
     std::string out;
-    EXPECT_EQ(run_command(binary_path("grld") + " --quiet " +
-                              quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
-                              quoted(dir + "/steps.yaml") +
-                              " experiment/trials=5 experiment/test_interval=-1 experiment/output=" +
-                              quoted(dir + "/" + name) + " visualizer/output=" +
-                              quoted(dir + "/" + name + "-pics"),
-                          &out),
-              0)
+    EXPECT_EQ(
+        run_command(binary_path("grld") + " --quiet " +
+                        quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+                        quoted(dir + "/steps.yaml") +
+                        " experiment/trials=5 experiment/test_interval=-1 experiment/output=" +
+                        quoted(dir + "/" + name) +
+                        " visualizer/output=" + quoted(dir + "/" + name + "-pics"),
+                    &out),
+        0)
         << out;
   };
   run("a");

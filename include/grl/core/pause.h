@@ -34,8 +34,7 @@ inline void pause_point() {
 // Called inside one step, between the parts of a long computation whose models are consistent
 // there (a value-iteration backup, a planning step); not counted as a step.
 inline void inner_pause_point() {
-  if (pause_detail::requests().load(std::memory_order_relaxed) != 0)
-    pause_detail::slow_path(false);
+  if (pause_detail::requests().load(std::memory_order_relaxed) != 0) pause_detail::slow_path(false);
 }
 
 // Marks a learning loop as running in this thread for its lifetime (experiments hold one during
