@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "grl/core/configurable.h"
 #include "grl/core/io.h"
@@ -299,7 +301,7 @@ Runner::~Runner() {
 }
 
 bool Runner::start(const std::string& file, const std::string& directory, int64_t trials,
-                   int64_t runs, std::string* error) {
+                   int64_t runs, std::vector<PictureSource> pictures, std::string* error) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (active_) {
     *error = "an experiment is already running; stop it first";
@@ -350,6 +352,8 @@ bool Runner::start(const std::string& file, const std::string& directory, int64_
   run_ = 0;
   last_trial_ = -1;
   points_.clear();
+  pictures_ = std::move(pictures);
+  started_ = fs::file_time_type::clock::now();
   reader_ = std::thread([this, o = out[0], e = err[0]] { read_output(o, e); });
   return true;
 }
@@ -458,7 +462,100 @@ Json Runner::status(size_t from) const {
   }
   j["points"] = pts;
   j["stderr"] = stderr_;
+  j["pictures"] = pictures_locked();
   return j;
+}
+
+namespace {
+
+// "value-000012" -> ("value", 12); "value" -> ("value", 0).
+std::pair<std::string, int64_t> split_frame(const std::string& stem) {
+  const size_t dash = stem.rfind('-');
+  if (dash == std::string::npos || stem.size() - dash - 1 < 6) return {stem, 0};
+  int64_t frame = 0;
+  for (size_t i = dash + 1; i < stem.size(); ++i) {
+    if (stem[i] < '0' || stem[i] > '9') return {stem, 0};
+    frame = frame * 10 + (stem[i] - '0');
+  }
+  return {stem.substr(0, dash), frame};
+}
+
+std::string url_encode(const std::string& s) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : s) {
+    if (std::isalnum(c) || c == '-' || c == '_' || c == '.') {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+// A file name a picture request may name: a PNG directly in the source directory.
+bool plain_png_name(const std::string& name) {
+  return name.size() > 4 && name.find('/') == std::string::npos && name[0] != '.' &&
+         name.compare(name.size() - 4, 4, ".png") == 0;
+}
+
+}  // namespace
+
+Json Runner::pictures() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return pictures_locked();
+}
+
+Json Runner::pictures_locked() const {
+  Json list = Json::array();
+  for (size_t s = 0; s < pictures_.size(); ++s) {
+    // title -> (frame, file, version) of the newest picture written since the run started.
+    std::map<std::string, std::tuple<int64_t, std::string, int64_t>> newest;
+    std::error_code ec;
+    for (const fs::directory_entry& entry : fs::directory_iterator(pictures_[s].directory, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (!plain_png_name(name) || !entry.is_regular_file(ec)) continue;
+      const fs::file_time_type written = entry.last_write_time(ec);
+      if (ec || written < started_) continue;  // left over from an earlier run
+      const auto [title, frame] = split_frame(name.substr(0, name.size() - 4));
+      const int64_t version = written.time_since_epoch().count();
+      auto it = newest.find(title);
+      if (it == newest.end() || frame > std::get<0>(it->second))
+        newest[title] = {frame, name, version};
+    }
+    for (const auto& [title, picture] : newest) {
+      const auto& [frame, file, version] = picture;
+      Json p = Json::object();
+      p["visualizer"] = pictures_[s].visualizer;
+      p["title"] = title;
+      p["file"] = file;
+      p["frame"] = frame;
+      p["version"] = std::to_string(version);
+      p["url"] = "/api/picture?source=" + std::to_string(s) + "&file=" + url_encode(file) +
+                 "&v=" + std::to_string(version);
+      list.push_back(p);
+    }
+  }
+  return list;
+}
+
+bool Runner::picture(size_t source, const std::string& name, std::string* png) const {
+  std::string directory;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (source >= pictures_.size() || !plain_png_name(name)) return false;
+    directory = pictures_[source].directory;
+  }
+  std::error_code ec;
+  const fs::path file = fs::path(directory) / name;
+  if (!fs::is_regular_file(file, ec)) return false;
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  *png = ss.str();
+  return in.good() || in.eof();
 }
 
 // --- Api -------------------------------------------------------------------------------------
@@ -512,6 +609,7 @@ Response Api::handle(const std::string& method, const std::string& path, const s
       const std::string from = query_value(query, "from");
       return json_response(runner_.status(from.empty() ? 0 : std::stoul(from)));
     }
+    if (method == "GET" && path == "/api/picture") return picture(query);
     if (method == "POST" && path == "/api/stop") {
       Json j = Json::object();
       j["ok"] = runner_.stop();
@@ -603,10 +701,42 @@ Response Api::run(const Json& request) {
     trials -= trials > interval ? (trials - interval - 1) / (interval + 1) + 1 : 0;
   std::string error;
   const bool started = runner_.start(result.at("file").as_string(), run_directory_, trials,
-                                     experiment_int(config, "runs", 1), &error);
+                                     experiment_int(config, "runs", 1),
+                                     picture_sources(config, result.at("values")), &error);
   result["started"] = started;
   result["message"] = error;
   return json_response(result);
+}
+
+std::vector<PictureSource> Api::picture_sources(const Json& config, const Json& values) const {
+  std::vector<std::pair<std::string, std::string>> objects;
+  object_paths(config, "", &objects);
+  std::error_code ec;
+  const fs::path base =
+      fs::absolute(run_directory_.empty() ? fs::path(".") : fs::path(run_directory_), ec);
+  std::vector<PictureSource> sources;
+  for (const auto& [path, type] : objects) {
+    const grl::TypeInfo* t = grl::Registry::instance().find(type);
+    if (t == nullptr || t->name != "visualizer/file") continue;
+    const Json* output = values.find(path + "/output");
+    const std::string dir = output && output->is_string() ? output->as_string() : "visualizations";
+    sources.push_back({path, (base / dir).lexically_normal().string()});
+  }
+  return sources;
+}
+
+Response Api::picture(const std::string& query) {
+  const std::string source = query_value(query, "source");
+  size_t index = 0;
+  try {
+    index = std::stoul(source);
+  } catch (const std::exception&) {
+    return error_response(400, "expected ?source=N&file=NAME.png");
+  }
+  std::string png;
+  if (!runner_.picture(index, query_value(query, "file"), &png))
+    return error_response(404, "no such picture");
+  return {200, "image/png", png};
 }
 
 }  // namespace grlc

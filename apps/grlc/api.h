@@ -12,12 +12,15 @@
 //   POST /api/validate         {config} -> {ok, yaml, error: {path, param, message, hint}, values}
 //   POST /api/save             {file, config} -> writes YAML that grld runs unchanged
 //   POST /api/run              {file, config} -> saves, then runs grld on the file
-//   GET  /api/status?from=N    the run: state, progress, learning-curve points from index N
+//   GET  /api/status?from=N    the run: state, progress, learning-curve points from index N, and
+//                              the pictures its visualizer/file objects wrote so far
+//   GET  /api/picture?source=I&file=NAME   one of those pictures (image/png)
 //   POST /api/stop             interrupts the run (as Ctrl-C does)
 #pragma once
 
 #include <sys/types.h>
 
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -48,6 +51,12 @@ Json catalogue();
 // including defaults, system values and provided values (as far as the build got).
 Json validate(const Json& config);
 
+// Where a run's pictures appear: the output directory of one visualizer/file object.
+struct PictureSource {
+  std::string visualizer;  // object path, e.g. "visualizer"
+  std::string directory;   // absolute
+};
+
 // One grld child process, with its reported episode lines collected as a learning curve.
 class Runner {
  public:
@@ -59,19 +68,27 @@ class Runner {
   // Starts `grld --plain file` in `directory` ("" = the current one); `trials` (learning trials
   // per run, 0 = unknown) and `runs` are for progress. False (and `error` set) if a run is
   // active or the process cannot be started.
+  // `pictures`: the directories whose PNG files written during the run status() lists.
   bool start(const std::string& file, const std::string& directory, int64_t trials, int64_t runs,
-             std::string* error);
+             std::vector<PictureSource> pictures, std::string* error);
   // Sends SIGINT (a second call sends SIGKILL).
   bool stop();
   // {state: idle|running|finished|failed|stopped, exit_code, trials, runs, run, trial, points:
-  //  [[run, trial, return], ...] from index `from`, count, stderr}
+  //  [[run, trial, return], ...] from index `from`, count, stderr, pictures: [{visualizer,
+  //  title, file, frame, version, url}, ...]}
   Json status(size_t from) const;
+  // The pictures written since the run started: per visualizer and title the newest one (the
+  // highest frame number of numbered frames <title>-NNNNNN.png).
+  Json pictures() const;
+  // Reads picture `name` of source `source` (a name pictures() lists); false if there is none.
+  bool picture(size_t source, const std::string& name, std::string* png) const;
   bool running() const;
   // Waits until the process has ended (for tests).
   void wait();
 
  private:
   void read_output(int out_fd, int err_fd);
+  Json pictures_locked() const;
 
   std::string grld_;
   mutable std::mutex mutex_;
@@ -82,6 +99,8 @@ class Runner {
   std::string state_ = "idle", stderr_, file_;
   int64_t trials_ = 0, runs_ = 1, run_ = 0, last_trial_ = -1;
   std::vector<std::vector<double>> points_;
+  std::vector<PictureSource> pictures_;
+  std::filesystem::file_time_type started_{};
 };
 
 class Api {
@@ -99,6 +118,9 @@ class Api {
   Response config();
   Response save(const Json& request, bool for_run);
   Response run(const Json& request);
+  Response picture(const std::string& query);
+  // The output directories of the configuration's visualizer/file objects (validated `values`).
+  std::vector<PictureSource> picture_sources(const Json& config, const Json& values) const;
 
   std::string file_, run_directory_;
   std::mutex mutex_;

@@ -5,12 +5,14 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <thread>
 
 #include "api.h"
 #include "grl/core/configurable.h"
 #include "grl/core/tree.h"
+#include "grl/visualizations/canvas.h"
 #include "support/test_util.h"
 
 namespace grl::testing {
@@ -267,6 +269,64 @@ TEST(GrlcApi, RunsGrldAndCollectsTheLearningCurve) {
   // Points from an index: only the new ones.
   const Json later = Json::parse(call(api, "GET", "/api/status", Json(), "from=1").body);
   EXPECT_EQ(later.at("points").size(), 1u);
+}
+
+TEST(GrlcApi, ListsAndServesThePicturesARunWrites) {
+  const std::string dir = temp_dir("grlc_pictures");
+  fs::create_directories(dir + "/pics");
+  // A picture left over from an earlier run is not shown.
+  std::ofstream(dir + "/pics/old.png") << "stale";
+  fs::last_write_time(dir + "/pics/old.png",
+                      fs::file_time_type::clock::now() - std::chrono::hours(1));
+  grlc::Api api(dir + "/vis.yaml", binary_path("grld"), dir);
+  Json config = short_config("22");
+  Json visualizer = Json::object();
+  visualizer["type"] = "visualizer/file";
+  visualizer["output"] = "pics";  // relative to the run directory
+  visualizer["interval"] = "0";
+  visualizer["steps"] = "1000";
+  visualizer["frames"] = "1";
+  visualizer["height"] = "64";
+  config["visualizer"] = visualizer;
+  Json pendulum = Json::object();
+  pendulum["type"] = "visualization/pendulum";
+  pendulum["state"] = "experiment/environment/state";
+  config["visualization"] = pendulum;
+  Json body = Json::object();
+  body["config"] = config;
+  const Json started = Json::parse(call(api, "POST", "/api/run", body).body);
+  ASSERT_TRUE(started.at("started").as_bool()) << started.dump();
+  api.runner().wait();
+  const Json status = Json::parse(call(api, "GET", "/api/status", Json(), "from=0").body);
+  ASSERT_EQ(status.at("state").str(), "finished") << status.at("stderr").str();
+  // 22 episodes of 100 steps: frames after 1000 and 2000 steps and at the end; the newest is
+  // listed.
+  const Json& pictures = status.at("pictures");
+  ASSERT_EQ(pictures.size(), 1u) << status.dump();
+  const Json& p = pictures.items()[0];
+  EXPECT_EQ(p.at("visualizer").str(), "visualizer");
+  EXPECT_EQ(p.at("title").str(), "visualization");
+  EXPECT_EQ(p.at("file").str(), "visualization-000003.png");
+  EXPECT_EQ(p.at("frame").as_number(), 3);
+  const grlc::Response png =
+      call(api, "GET", "/api/picture", Json(), "source=0&file=" + p.at("file").str());
+  EXPECT_EQ(png.status, 200);
+  EXPECT_EQ(png.content_type, "image/png");
+  EXPECT_EQ(png.body, read_file(dir + "/pics/visualization-000003.png"));
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;
+  ASSERT_TRUE(decode_png(png.body, &width, &height, &rgb));
+  EXPECT_EQ(height, 64);
+  std::set<uint32_t> colours;
+  for (size_t i = 0; i + 2 < rgb.size(); i += 3)
+    colours.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
+  EXPECT_GE(colours.size(), 3u) << "the picture is blank";
+  // Only pictures of the run's sources, by plain name.
+  EXPECT_EQ(
+      call(api, "GET", "/api/picture", Json(), "source=1&file=visualization-000003.png").status,
+      404);
+  EXPECT_EQ(call(api, "GET", "/api/picture", Json(), "source=0&file=../vis.yaml").status, 404);
+  EXPECT_EQ(call(api, "GET", "/api/picture", Json(), "source=x").status, 400);
 }
 
 TEST(GrlcApi, RefusesToRunAnInvalidConfiguration) {

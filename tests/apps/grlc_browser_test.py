@@ -4,7 +4,9 @@
 From an empty page it builds the pendulum SARSA configuration (cfg/pendulum/sarsa_tc.yaml) by
 clicking and typing, checks that a wrong value is reported at its parameter, saves the file, runs
 it with grld from the page until the learning curve is complete, and compares the saved
-configuration with the reference one as grld resolves both (grld --dry-run --print).
+configuration with the reference one as grld resolves both (grld --dry-run --print). Then, on a
+copy of the reference, it adds a visualizer/file and two visualizations in the tree, runs it and
+checks that their pictures appear on the page while it runs, refresh, and are not blank.
 
 Screenshots of each stage are kept in --artifacts. Exits 77 (ctest SKIP_RETURN_CODE) when
 chromium or chromedriver is missing. Standard library only.
@@ -247,6 +249,113 @@ def resolved(grld, path, cwd):
     return out.stdout
 
 
+def add_top_level(page, name, type_name):
+    """Adds a top-level object with the form under the tree."""
+    d = page.d
+    d.clear(d.find("#add-name"))
+    d.type(d.find("#add-name"), name)
+    option = d.find('#add-type option[value="%s"]' % type_name)
+    d.script("arguments[0].scrollIntoView({block: 'center'});", {WebDriver.ELEMENT: option})
+    d.click(option)
+    d.click(d.find("#add-btn"))
+    wait_for(lambda: d.find(".object.top" + css_path(name)), 10, "top-level object " + name)
+
+
+# For each loaded picture of the run pane: its size and (up to 64) distinct colours of its
+# decoded pixels.
+PICTURE_PIXELS = """
+const out = [];
+for (const fig of document.querySelectorAll('#pictures figure')) {
+  const img = fig.querySelector('img');
+  if (!img || !img.complete || !img.naturalWidth) continue;
+  const c = document.createElement('canvas');
+  c.width = img.naturalWidth;
+  c.height = img.naturalHeight;
+  const g = c.getContext('2d');
+  g.drawImage(img, 0, 0);
+  const d = g.getImageData(0, 0, c.width, c.height).data;
+  const colours = new Set();
+  for (let i = 0; i < d.length && colours.size < 64; i += 4) colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+  out.push({title: fig.dataset.title, loaded: Number(fig.dataset.loaded), src: img.src,
+            width: img.naturalWidth, height: img.naturalHeight, colours: colours.size});
+}
+return out;
+"""
+
+
+def png_size(data):
+    """Width and height from a PNG's IHDR chunk."""
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+
+
+def visualizations(args, driver, processes, reference):
+    """Opens the pendulum configuration, adds a visualizer and two visualizations in the tree,
+    runs it and checks that their pictures appear on the page while it runs and are not blank."""
+    config = os.path.join(args.artifacts, "visual.yaml")
+    shutil.copy(reference, config)
+    grlc = subprocess.Popen([args.grlc, config, "--port", "0", "--grld", args.grld],
+                            cwd=args.artifacts, stdout=subprocess.PIPE, text=True)
+    processes.append(grlc)
+    base = grlc.stdout.readline().split("at ", 1)[1].split()[0]
+    driver.go(base)
+    page = Page(driver, args.artifacts)
+    page.shots = 20
+    page.settle(ok=True, timeout=60)
+    types = [driver.attribute(o, "value") for o in driver.find_all("#add-type option")]
+    shown = [t for t in types if t.startswith("visualization/")]
+    assert len(shown) >= 18, "the type list offers %d visualizations: %r" % (len(shown), shown)
+    assert "visualizer/file" in types, "the type list offers no visualizer/file"
+
+    add_top_level(page, "visualizer", "visualizer/file")
+    page.set("visualizer/output", "pictures")
+    page.set("visualizer/interval", "0.25")
+    page.set("visualizer/height", "200")
+    add_top_level(page, "visualization", "visualization/pendulum")
+    # A provided signal is offered like a defined object.
+    page.choose("visualization/state", "ref:experiment/environment/state")
+    add_top_level(page, "value", "visualization/field/policy/value")
+    page.choose("value/policy", "ref:experiment/test_agent/policy")
+    page.set("value/points", "1024")
+    page.choose("value/state", "ref:experiment/state")
+    status = page.settle(ok=True, timeout=60)
+    page.shot("visualizations-added")
+    print("visualizations added:", status)
+
+    state_of = lambda: driver.attribute(driver.find("#run-state"), "data-state")  # noqa: E731
+    driver.click(driver.find("#run"))
+    wait_for(lambda: state_of() in ("running", "finished", "failed"), 30, "the run to start")
+
+    def pictures_while_running():
+        if state_of() != "running":
+            raise AssertionError("the run ended (%s) before its pictures were shown: %s" % (
+                state_of(), driver.text(driver.find("#run-log"))))
+        shown = driver.script(PICTURE_PIXELS)
+        titles = {p["title"] for p in shown}
+        # Both visualizations, and at least one refreshed since it first appeared.
+        if {"visualization", "value"} <= titles and any(p["loaded"] >= 2 for p in shown):
+            return shown
+        return None
+
+    shown = wait_for(pictures_while_running, 120, "pictures on the page during the run")
+    page.shot("visualizations-running")
+    for p in shown:
+        assert p["height"] == 200, "picture %s is %dx%d" % (p["title"], p["width"], p["height"])
+        assert p["colours"] >= 3, "picture %s is blank (%d colours)" % (p["title"], p["colours"])
+        # The server sends the file the visualizer wrote, a PNG of that size.
+        with urllib.request.urlopen(p["src"], timeout=30) as r:
+            assert r.headers["Content-Type"] == "image/png", r.headers["Content-Type"]
+            assert png_size(r.read()) == (p["width"], p["height"])
+    print("pictures shown while running:",
+          ", ".join("%s %dx%d (%d colours, %d loads)" % (p["title"], p["width"], p["height"],
+                                                          p["colours"], p["loaded"]) for p in shown))
+    on_disk = os.listdir(os.path.join(args.artifacts, "pictures"))
+    assert {"visualization.png", "value.png"} <= set(on_disk), on_disk
+    driver.click(driver.find("#stop"))
+    wait_for(lambda: state_of() == "stopped", 60, "the run to stop")
+    page.shot("visualizations-stopped")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--grlc", required=True)
@@ -364,6 +473,8 @@ def main():
         assert objects == definitions, "%d objects shown, the file defines %d" % (objects, definitions)
         page.shot("loaded")
         print("cfg/pendulum/sarsa_tc.yaml opens with its %d objects and validates" % objects)
+
+        visualizations(args, driver, processes, reference)
         return 0
     finally:
         if driver:

@@ -168,12 +168,17 @@ function renderObject(path, node, spec, role, top, remove) {
 }
 
 // Previously defined objects that fit an object parameter: type prefix and role prefix; objects
-// of the right kind with another role come after them.
+// of the right kind with another role come after them. Objects that earlier objects provide
+// (signals such as experiment/environment/state) count as defined.
 function objectChoices(spec) {
   const fit = [], other = [];
   for (const d of defined) {
-    if (d.kind !== 'object' || !isA(d.type, spec.base)) continue;
-    if (d.role.startsWith(spec.role)) fit.push(d.path); else other.push(d.path);
+    let type, role;
+    if (d.kind === 'object') { type = d.type; role = d.role; }
+    else if (d.kind === 'provided' && d.spec.kind === 'object') { type = d.spec.base; role = d.spec.role || ''; }
+    else continue;
+    if (!isA(type, spec.base)) continue;
+    if (role.startsWith(spec.role)) fit.push(d.path); else other.push(d.path);
   }
   return {fit, other};
 }
@@ -414,6 +419,7 @@ async function poll() {
   $('run-state').dataset.state = s.state;
   $('run-log').textContent = s.stderr;
   drawCurve();
+  showPictures(s.pictures || []);
   if (s.state !== 'running') {
     clearInterval(state.polling);
     state.polling = null;
@@ -461,6 +467,39 @@ function drawCurve() {
   g.fillText('trial ' + x0, m.l, h - 6);
   const last = 'trial ' + x1;
   g.fillText(last, w - m.r - g.measureText(last).width, h - 6);
+}
+
+// The pictures the run's visualizer/file objects write, newest per visualization. A new version is
+// loaded off-screen and swapped in when complete, so a refresh never shows a half-loaded picture.
+function showPictures(list) {
+  const box = $('pictures');
+  const seen = new Set();
+  for (const p of list) {
+    const key = p.visualizer + ':' + p.title;
+    seen.add(key);
+    let fig = [...box.querySelectorAll('figure')].find((f) => f.dataset.key === key);
+    if (!fig) {
+      fig = el('figure', {class: 'picture', dataset: {key: key, title: p.title, loaded: '0'}},
+               el('img', {alt: p.title}), el('figcaption', {}));
+      box.append(fig);
+    }
+    fig.querySelector('figcaption').textContent =
+        p.title + (p.frame ? ' #' + p.frame : '') + (list.some((q) => q.visualizer !== p.visualizer) ? ' (' + p.visualizer + ')' : '');
+    if (fig.dataset.version === p.version) continue;
+    fig.dataset.version = p.version;
+    const next = new Image();
+    next.alt = p.title;
+    next.title = p.visualizer + ': ' + p.file;
+    next.addEventListener('load', () => {
+      if (fig.dataset.version !== p.version) return;  // a newer one is on its way
+      fig.querySelector('img').replaceWith(next);
+      fig.dataset.loaded = String(Number(fig.dataset.loaded) + 1);
+    });
+    next.src = p.url;
+  }
+  for (const fig of [...box.querySelectorAll('figure')]) if (!seen.has(fig.dataset.key)) fig.remove();
+  box.dataset.count = String(box.querySelectorAll('figure').length);
+  $('pictures-none').hidden = box.querySelector('figure') !== null;
 }
 
 // --- Start ------------------------------------------------------------------------------------
