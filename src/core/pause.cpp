@@ -93,7 +93,13 @@ void slow_path(bool step) {
   ++g.paused;
   g.changed.notify_all();
   lock.unlock();
-  run_due_step_hooks();
+  try {
+    run_due_step_hooks();
+  } catch (...) {
+    lock.lock();
+    --g.paused;
+    throw;
+  }
   lock.lock();
   park_locked(g, lock);
   --g.paused;
