@@ -224,11 +224,11 @@ TEST(Visualizer, StepFramesAreTheSameInEveryRun) {
     std::string out;
     EXPECT_EQ(
         run_command(binary_path("grld") + " --quiet " +
-                        quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
-                        quoted(dir + "/steps.yaml") +
+                        shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+                        shell_quoted(dir + "/steps.yaml") +
                         " experiment/trials=5 experiment/test_interval=-1 experiment/output=" +
-                        quoted(dir + "/" + name) +
-                        " visualizer/output=" + quoted(dir + "/" + name + "-pics"),
+                        shell_quoted(dir + "/" + name) +
+                        " visualizer/output=" + shell_quoted(dir + "/" + name + "-pics"),
                     &out),
         0)
         << out;
@@ -278,13 +278,15 @@ value:
   state: experiment/state
 )";
   const std::string common = binary_path("grld") + " --quiet " +
-                             quoted(source_path("cfg/pendulum/batch_q_tc.yaml")) +
+                             shell_quoted(source_path("cfg/pendulum/batch_q_tc.yaml")) +
                              " experiment/batches=2 experiment/batch_size=5000"
                              " experiment/predictor/policy/projector/memory=65536";
   std::string out;
-  ASSERT_EQ(run_command(common + " experiment/output=" + quoted(dir + "/plain"), &out), 0) << out;
-  ASSERT_EQ(run_command(common + " " + quoted(dir + "/batch.yaml") + " experiment/output=" +
-                            quoted(dir + "/drawn") + " visualizer/output=" + quoted(dir + "/pics"),
+  ASSERT_EQ(run_command(common + " experiment/output=" + shell_quoted(dir + "/plain"), &out), 0)
+      << out;
+  ASSERT_EQ(run_command(common + " " + shell_quoted(dir + "/batch.yaml") +
+                            " experiment/output=" + shell_quoted(dir + "/drawn") +
+                            " visualizer/output=" + shell_quoted(dir + "/pics"),
                         &out),
             0)
       << out;
@@ -368,27 +370,34 @@ TEST(Visualizer, GlutWindowUnderXvfbShowsThePendulum) {
   if (run_command("command -v Xvfb && command -v xwd", &out) != 0)
     GTEST_SKIP() << "Xvfb or xwd not installed";
   const std::string dir = temp_dir("vis_glut");
-  // A free display number; the screenshot is taken while learning runs (5 episodes at 100 Hz).
+  // The screenshot is taken while learning runs (5 episodes at 100 Hz).
   const std::string script = dir + "/run.sh";
-  std::ofstream(script)
-      << "set -u\n"
-         "d=99; while [ -e /tmp/.X$d-lock ] || [ -e /tmp/.X11-unix/X$d ]; do d=$((d+1)); done\n"
-         "Xvfb :$d -screen 0 1024x480x24 -br -nolisten tcp >/dev/null 2>&1 & xvfb=$!\n"
-         "for i in $(seq 50); do [ -e /tmp/.X11-unix/X$d ] && break; sleep 0.1; done\n"
-         "DISPLAY=:$d " +
-             without_leak_check() + binary_path("grld") + " --quiet " +
-             shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
-             shell_quoted(source_path("cfg/visualization/pendulum_glut.yaml")) +
-             " experiment/trials=5 experiment/rate=100 experiment/output=" +
-             shell_quoted(dir + "/out") +
-             " & grld=$!\n"
-             "sleep 3\n"
-             "xwd -root -silent -display :$d > " +
-             shell_quoted(dir + "/shot.xwd") +
-             "; shot=$?\n"
-             "wait $grld; status=$?\n"
-             "kill $xvfb; wait $xvfb 2>/dev/null\n"
-             "[ $shot -eq 0 ] && exit $status || exit 90\n";
+  std::ofstream(script) << "set -u\n"
+                           // Xvfb picks a free display itself and writes its number once it accepts
+                           // connections (no race with other servers starting at the same time).
+                           "Xvfb -displayfd 3 -screen 0 1024x480x24 -br -nolisten tcp 3>" +
+                               shell_quoted(dir + "/display") +
+                               " >/dev/null 2>&1 & xvfb=$!\n"
+                               "for i in $(seq 600); do [ -s " +
+                               shell_quoted(dir + "/display") +
+                               " ] && break; sleep 0.1; done\n"
+                               "d=$(cat " +
+                               shell_quoted(dir + "/display") +
+                               ")\n"
+                               "DISPLAY=:$d " +
+                               without_leak_check() + binary_path("grld") + " --quiet " +
+                               shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+                               shell_quoted(source_path("cfg/visualization/pendulum_glut.yaml")) +
+                               " experiment/trials=5 experiment/rate=100 experiment/output=" +
+                               shell_quoted(dir + "/out") +
+                               " & grld=$!\n"
+                               "sleep 3\n"
+                               "xwd -root -silent -display :$d > " +
+                               shell_quoted(dir + "/shot.xwd") +
+                               "; shot=$?\n"
+                               "wait $grld; status=$?\n"
+                               "kill $xvfb; wait $xvfb 2>/dev/null\n"
+                               "[ $shot -eq 0 ] && exit $status || exit 90\n";
   ASSERT_EQ(run_command("sh " + shell_quoted(script), &out), 0) << out;
   Screenshot shot;
   const std::string xwd = read_file(dir + "/shot.xwd");
