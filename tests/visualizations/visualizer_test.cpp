@@ -372,32 +372,40 @@ TEST(Visualizer, GlutWindowUnderXvfbShowsThePendulum) {
   const std::string dir = temp_dir("vis_glut");
   // The screenshot is taken while learning runs (5 episodes at 100 Hz).
   const std::string script = dir + "/run.sh";
-  std::ofstream(script) << "set -u\n"
-                           // Xvfb picks a free display itself and writes its number once it accepts
-                           // connections (no race with other servers starting at the same time).
-                           "Xvfb -displayfd 3 -screen 0 1024x480x24 -br -nolisten tcp 3>" +
-                               shell_quoted(dir + "/display") +
-                               " >/dev/null 2>&1 & xvfb=$!\n"
-                               "for i in $(seq 600); do [ -s " +
-                               shell_quoted(dir + "/display") +
-                               " ] && break; sleep 0.1; done\n"
-                               "d=$(cat " +
-                               shell_quoted(dir + "/display") +
-                               ")\n"
-                               "DISPLAY=:$d " +
-                               without_leak_check() + binary_path("grld") + " --quiet " +
-                               shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
-                               shell_quoted(source_path("cfg/visualization/pendulum_glut.yaml")) +
-                               " experiment/trials=5 experiment/rate=100 experiment/output=" +
-                               shell_quoted(dir + "/out") +
-                               " & grld=$!\n"
-                               "sleep 3\n"
-                               "xwd -root -silent -display :$d > " +
-                               shell_quoted(dir + "/shot.xwd") +
-                               "; shot=$?\n"
-                               "wait $grld; status=$?\n"
-                               "kill $xvfb; wait $xvfb 2>/dev/null\n"
-                               "[ $shot -eq 0 ] && exit $status || exit 90\n";
+  std::ofstream(script)
+      << "set -u\n"
+         // Xvfb picks a free display itself and writes its number once it accepts
+         // connections (no race with other servers starting at the same time).
+         "Xvfb -displayfd 3 -screen 0 1024x480x24 -br -nolisten tcp 3>" +
+             shell_quoted(dir + "/display") + " >" + shell_quoted(dir + "/xvfb.log") +
+             " 2>&1 & xvfb=$!\n"
+             "for i in $(seq 600); do [ -s " +
+             shell_quoted(dir + "/display") +
+             " ] && break; sleep 0.1; done\n"
+             "d=$(cat " +
+             shell_quoted(dir + "/display") +
+             ")\n"
+             // ... and until it answers a client (xwd), since a server that stopped just before
+             // may still hold the display's abstract socket for a moment.
+             "for i in $(seq 600); do xwd -root -silent -display :$d >/dev/null 2>&1 && break; "
+             "sleep 0.1; done\n"
+             "DISPLAY=:$d " +
+             without_leak_check() + binary_path("grld") + " --quiet " +
+             shell_quoted(source_path("cfg/pendulum/sarsa_tc.yaml")) + " " +
+             shell_quoted(source_path("cfg/visualization/pendulum_glut.yaml")) +
+             " experiment/trials=5 experiment/rate=100 experiment/output=" +
+             shell_quoted(dir + "/out") +
+             " & grld=$!\n"
+             "sleep 3\n"
+             "xwd -root -silent -display :$d > " +
+             shell_quoted(dir + "/shot.xwd") +
+             "; shot=$?\n"
+             "wait $grld; status=$?\n"
+             "kill $xvfb; wait $xvfb 2>/dev/null\n"
+             "[ $status -ne 0 ] && { echo \"Xvfb on :$d said:\"; cat " +
+             shell_quoted(dir + "/xvfb.log") +
+             "; }\n"
+             "[ $shot -eq 0 ] && exit $status || exit 90\n";
   ASSERT_EQ(run_command("sh " + shell_quoted(script), &out), 0) << out;
   Screenshot shot;
   const std::string xwd = read_file(dir + "/shot.xwd");
