@@ -19,16 +19,18 @@ class EnumeratedTrace : public Trace {
 
   void add(const Projection& p, double decay) override {
     if (decay < threshold_) clear();
-    if (replacing_ && p.kind == Projection::Kind::kIndex) sort_incoming(p);
     const bool remove = replacing_ && p.kind == Projection::Kind::kIndex;
+    // Weighted entries are searched for the incoming indices; binary entries are found through
+    // the owner table instead.
+    const bool scan = remove && weighted_ > 0;
+    if (scan) sort_incoming(p);
     const size_t mask = ring_.size() - 1;
     for (size_t k = 0; k < count_; ++k) {
       const size_t s = (head_ + k) & mask;
       TraceEntry& e = ring_[s];
       e.weight *= decay;
       // An entry whose indices were all replaced already has nothing left to remove.
-      if (remove && e.projection.kind == Projection::Kind::kIndex && live_[s] != 0)
-        live_[s] = remove_shared(&e);
+      if (scan && weighted(e.projection) && live_[s] != 0) live_[s] = remove_shared(&e);
     }
     if (count_ == ring_.size()) grow();
     const size_t s = (head_ + count_) & (ring_.size() - 1);
@@ -37,12 +39,14 @@ class EnumeratedTrace : public Trace {
     entry.weight = 1.0;
     entry.decay = decay;
     live_[s] = valid_indices(p);
+    duplicates_[s] = false;
+    if (weighted(p)) ++weighted_;
+    if (remove) replace_binary(s);
     ++count_;
     total_decay_ *= decay;
     while (total_decay_ < threshold_ && count_ > 1) {
       total_decay_ /= at(0).decay;
-      head_ = (head_ + 1) & (ring_.size() - 1);
-      --count_;
+      drop_head();
     }
   }
 
@@ -50,27 +54,175 @@ class EnumeratedTrace : public Trace {
     head_ = 0;
     count_ = 0;
     total_decay_ = 1.0;
+    weighted_ = 0;
+    owners_.clear();
   }
 
   size_t size() const override { return count_; }
   const TraceEntry& entry(size_t i) const override { return ring_[(head_ + i) & (ring_.size() - 1)]; }
 
  private:
+  // Replacing traces keep, for every valid index of a binary entry, where it is (ring slot and
+  // position), so that a new projection finds the older occurrences of its indices with one
+  // lookup each instead of a search through every entry. A valid index is in at most one entry
+  // (the newest that holds it), apart from repeats within one projection.
+  class OwnerTable {
+   public:
+    struct Record {
+      int64_t key;
+      uint32_t slot, pos;
+    };
+
+    void clear() {
+      if (size_ == 0) return;
+      for (Record& r : records_) r.key = Projection::kInvalid;
+      size_ = 0;
+    }
+
+    Record* find(int64_t key) {
+      if (records_.empty()) return nullptr;
+      for (size_t i = home(key);; i = (i + 1) & mask_) {
+        Record& r = records_[i];
+        if (r.key == key) return &r;
+        if (r.key == Projection::kInvalid) return nullptr;
+      }
+    }
+
+    // Inserts a key that is not in the table.
+    void insert(int64_t key, uint32_t slot, uint32_t pos) {
+      if ((size_ + 1) * 2 > records_.size()) grow();
+      size_t i = home(key);
+      while (records_[i].key != Projection::kInvalid) i = (i + 1) & mask_;
+      records_[i] = {key, slot, pos};
+      ++size_;
+    }
+
+    // Removes a record found by find() (linear probing: later records of the cluster move up).
+    void erase(Record* r) {
+      size_t i = static_cast<size_t>(r - records_.data());
+      for (size_t j = (i + 1) & mask_;; j = (j + 1) & mask_) {
+        const Record& next = records_[j];
+        if (next.key == Projection::kInvalid) break;
+        const size_t h = home(next.key);
+        // `next` may fill the hole at i if its home is not cyclically within (i, j].
+        const bool stays = i <= j ? (i < h && h <= j) : (i < h || h <= j);
+        if (!stays) {
+          records_[i] = next;
+          i = j;
+        }
+      }
+      records_[i].key = Projection::kInvalid;
+      --size_;
+    }
+
+   private:
+    size_t home(int64_t key) const {
+      return static_cast<size_t>((static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ULL) >> 40) & mask_;
+    }
+
+    void grow() {
+      std::vector<Record> old;
+      old.swap(records_);
+      records_.assign(std::max<size_t>(256, old.size() * 2), Record{Projection::kInvalid, 0, 0});
+      mask_ = records_.size() - 1;
+      size_ = 0;
+      for (const Record& r : old)
+        if (r.key != Projection::kInvalid) insert(r.key, r.slot, r.pos);
+    }
+
+    std::vector<Record> records_;
+    size_t mask_ = 0, size_ = 0;
+  };
+
   // The ring's size is always a power of two (8, 16, ...), so positions wrap with a mask.
   TraceEntry& at(size_t i) { return ring_[(head_ + i) & (ring_.size() - 1)]; }
+
+  static bool weighted(const Projection& p) { return p.kind == Projection::Kind::kIndex && !p.weights.empty(); }
 
   void grow() {
     const size_t size = std::max<size_t>(8, ring_.size() * 2);
     std::vector<TraceEntry> bigger(size);
     std::vector<size_t> live(size, 0);
+    std::vector<char> duplicates(size, 0);
     for (size_t k = 0; k < count_; ++k) {
       const size_t s = ring_.empty() ? 0 : (head_ + k) & (ring_.size() - 1);
       bigger[k] = std::move(ring_[s]);
       live[k] = live_[s];
+      duplicates[k] = duplicates_[s];
     }
     ring_.swap(bigger);
     live_.swap(live);
+    duplicates_.swap(duplicates);
     head_ = 0;
+    // The slots moved: record the owners again.
+    owners_.clear();
+    if (!replacing_) return;
+    for (size_t k = 0; k < count_; ++k) {
+      const Projection& q = ring_[k].projection;
+      if (!q.binary()) continue;
+      for (size_t j = 0; j < q.indices.size(); ++j) {
+        const int64_t idx = q.indices[j];
+        if (idx != Projection::kInvalid && owners_.find(idx) == nullptr)
+          owners_.insert(idx, static_cast<uint32_t>(k), static_cast<uint32_t>(j));
+      }
+    }
+  }
+
+  // The new entry at slot s (a binary or weighted index projection) replaces its indices in the
+  // older binary entries; a binary new entry becomes their owner.
+  void replace_binary(size_t s) {
+    TraceEntry& entry = ring_[s];
+    const bool own = entry.projection.weights.empty();
+    const std::vector<int64_t>& indices = entry.projection.indices;
+    for (size_t j = 0; j < indices.size(); ++j) {
+      const int64_t idx = indices[j];
+      if (idx == Projection::kInvalid) continue;
+      OwnerTable::Record* r = owners_.find(idx);
+      if (r == nullptr) {
+        if (own) owners_.insert(idx, static_cast<uint32_t>(s), static_cast<uint32_t>(j));
+        continue;
+      }
+      if (r->slot == s) {  // a repeat within the new projection
+        duplicates_[s] = true;
+        continue;
+      }
+      invalidate(r->slot, r->pos, idx);
+      if (own) {
+        r->slot = static_cast<uint32_t>(s);
+        r->pos = static_cast<uint32_t>(j);
+      } else {
+        owners_.erase(r);
+      }
+    }
+  }
+
+  // Removes index idx (at position pos, and at its repeats) from the binary entry at slot s.
+  void invalidate(size_t s, size_t pos, int64_t idx) {
+    std::vector<int64_t>& old = ring_[s].projection.indices;
+    old[pos] = Projection::kInvalid;
+    --live_[s];
+    if (!duplicates_[s]) return;
+    for (int64_t& k : old) {
+      if (k == idx) {
+        k = Projection::kInvalid;
+        --live_[s];
+      }
+    }
+  }
+
+  void drop_head() {
+    const size_t s = head_;
+    const Projection& q = ring_[s].projection;
+    if (weighted(q)) --weighted_;
+    if (replacing_ && q.binary() && live_[s] != 0) {
+      for (int64_t idx : q.indices) {
+        if (idx == Projection::kInvalid) continue;
+        OwnerTable::Record* r = owners_.find(idx);
+        if (r != nullptr && r->slot == s) owners_.erase(r);
+      }
+    }
+    head_ = (head_ + 1) & (ring_.size() - 1);
+    --count_;
   }
 
   // Number of indices a replacing trace could still remove from an entry (every feature of a
@@ -82,8 +234,8 @@ class EnumeratedTrace : public Trace {
     return n;
   }
 
-  // The incoming indices in a small open-addressing set, so that older entries can drop the
-  // indices they share with the new projection in one pass.
+  // The incoming indices in a small open-addressing set, so that older weighted entries can
+  // drop the indices they share with the new projection in one pass.
   void sort_incoming(const Projection& p) {
     const size_t n = p.indices.size();
     size_t cap = 16;
@@ -119,19 +271,7 @@ class EnumeratedTrace : public Trace {
   // Returns the number of valid indices the entry keeps.
   size_t remove_shared(TraceEntry* e) const {
     Projection& old = e->projection;
-    const bool weighted = !old.weights.empty();
     size_t kept = 0;
-    if (!weighted) {
-      for (int64_t& idx : old.indices) {
-        if (idx == Projection::kInvalid) continue;
-        if (incoming(idx)) {
-          idx = Projection::kInvalid;
-        } else {
-          ++kept;
-        }
-      }
-      return kept;
-    }
     double before = 0, after = 0;
     for (size_t j = 0; j < old.indices.size(); ++j) {
       int64_t& idx = old.indices[j];
@@ -152,11 +292,14 @@ class EnumeratedTrace : public Trace {
   bool replacing_;
   double threshold_;
   std::vector<TraceEntry> ring_;
-  std::vector<size_t> live_;  // per ring slot: valid indices left in the entry
+  std::vector<size_t> live_;       // per ring slot: valid indices left in the entry
+  std::vector<char> duplicates_;   // per ring slot: the projection repeats an index
   size_t head_ = 0, count_ = 0;
+  size_t weighted_ = 0;            // weighted index entries in the ring
   double total_decay_ = 1.0;
   std::vector<int64_t> set_;
   size_t set_mask_ = 15;
+  OwnerTable owners_;
 };
 
 class ReplacingTrace : public EnumeratedTrace {

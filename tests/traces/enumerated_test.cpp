@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "grl/core/rng.h"
 #include "grl/traces/trace.h"
 #include "support/test_util.h"
 
@@ -156,6 +157,117 @@ TEST(EnumeratedTrace, ManyEntriesGrowTheQueueWithoutLosingOrder) {
   // A reset clears it.
   t->reset(0);
   EXPECT_EQ(t->size(), 0u);
+}
+
+// The definition of the enumerated traces written out directly (every entry searched for every
+// incoming index), to check the trace's bookkeeping against: the same entries, indices, weights
+// and decays, bit for bit.
+struct ModelTrace {
+  bool replacing;
+  double threshold;
+  std::vector<TraceEntry> entries;
+  double total = 1.0;
+
+  void add(const Projection& p, double decay) {
+    if (decay < threshold) {
+      entries.clear();
+      total = 1.0;
+    }
+    const bool remove = replacing && p.kind == Projection::Kind::kIndex;
+    for (TraceEntry& e : entries) {
+      e.weight *= decay;
+      if (!remove || e.projection.kind != Projection::Kind::kIndex) continue;
+      Projection& old = e.projection;
+      double before = 0, after = 0;
+      for (size_t j = 0; j < old.indices.size(); ++j) {
+        if (old.indices[j] == Projection::kInvalid) continue;
+        const double w2 = old.weights.empty() ? 1.0 : old.weights[j] * old.weights[j];
+        before += w2;
+        if (std::find(p.indices.begin(), p.indices.end(), old.indices[j]) != p.indices.end()) {
+          old.indices[j] = Projection::kInvalid;
+        } else {
+          after += w2;
+        }
+      }
+      if (!old.weights.empty() && after < before)
+        e.weight *= std::max(after, 0.001) / std::max(before, 0.001);
+    }
+    TraceEntry fresh;
+    fresh.projection.assign(p);
+    fresh.weight = 1.0;
+    fresh.decay = decay;
+    entries.push_back(fresh);
+    total *= decay;
+    while (total < threshold && entries.size() > 1) {
+      total /= entries.front().decay;
+      entries.erase(entries.begin());
+    }
+  }
+};
+
+void expect_same(const Trace& t, const ModelTrace& m, int step) {
+  ASSERT_EQ(t.size(), m.entries.size()) << "after add " << step;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const TraceEntry& a = t.entry(i);
+    const TraceEntry& b = m.entries[i];
+    ASSERT_EQ(a.projection.kind, b.projection.kind) << "entry " << i << " after add " << step;
+    ASSERT_EQ(a.projection.indices, b.projection.indices) << "entry " << i << " after add " << step;
+    ASSERT_EQ(a.projection.weights, b.projection.weights) << "entry " << i << " after add " << step;
+    ASSERT_EQ(a.weight, b.weight) << "entry " << i << " after add " << step;
+    ASSERT_EQ(a.decay, b.decay) << "entry " << i << " after add " << step;
+  }
+}
+
+// Random projections over a small feature range, so that consecutive projections share many
+// indices and repeat indices within themselves; decays mostly near gamma*lambda, sometimes below
+// the thresholds (which clear), sometimes near 1 (which grow the queue).
+void compare_with_model(const char* kind, bool replacing, bool mixed, uint64_t seed) {
+  auto tree = trace(kind);
+  auto* t = tree->get<Trace>("t");
+  ModelTrace m{replacing, replacing ? 0.01 : 0.0001, {}};
+  Rng rng(seed);
+  for (int step = 0; step < 4000; ++step) {
+    Projection p;
+    const double kind_draw = rng.uniform();
+    if (mixed && kind_draw < 0.05) {
+      p.set_dense(4);
+      for (Eigen::Index k = 0; k < 4; ++k) p.dense[k] = rng.uniform();
+    } else {
+      const size_t n = 1 + rng.integer(16);
+      const bool weights = mixed && kind_draw < 0.25;
+      if (weights) {
+        p.set_weighted(n);
+      } else {
+        p.set_index(n);
+      }
+      for (size_t j = 0; j < n; ++j) {
+        p.indices[j] = rng.uniform() < 0.03 ? Projection::kInvalid : static_cast<int64_t>(rng.integer(60));
+        if (weights) p.weights[j] = rng.uniform(0.1, 1.0);
+      }
+    }
+    const double d = rng.uniform();
+    const double decay = d < 0.01 ? 0.0 : d < 0.02 ? 0.005 : d < 0.2 ? 0.999 : 0.6305;
+    t->add(p, decay);
+    m.add(p, decay);
+    ASSERT_NO_FATAL_FAILURE(expect_same(*t, m, step));
+    if (rng.uniform() < 0.002) {
+      t->clear();
+      m.entries.clear();
+      m.total = 1.0;
+    }
+  }
+}
+
+TEST(ReplacingTrace, MatchesTheDefinitionOnRandomBinaryProjections) {
+  for (uint64_t seed : {1, 2, 3}) compare_with_model("replacing", true, false, seed);
+}
+
+TEST(ReplacingTrace, MatchesTheDefinitionOnMixedProjections) {
+  for (uint64_t seed : {4, 5, 6}) compare_with_model("replacing", true, true, seed);
+}
+
+TEST(AccumulatingTrace, MatchesTheDefinitionOnRandomProjections) {
+  for (uint64_t seed : {7, 8}) compare_with_model("accumulating", false, true, seed);
 }
 
 }  // namespace
