@@ -14,6 +14,7 @@
 #include "grl/core/sparse_map.h"
 #include "grl/core/text.h"
 #include "grl/representations/representation.h"
+#include "grl/traces/trace.h"
 
 namespace grl {
 namespace {
@@ -72,6 +73,32 @@ class LinearRepresentation : public ParameterizedRepresentation {
   }
 
   void update(const Projection& p, double delta) override { update_output(p, 0, delta); }
+
+  // Every trace entry moves by delta * weight, as in Representation::update. A sparse table
+  // remembers in each binary entry where its parameters are, so that the entry's later updates
+  // (an entry stays in the trace for several steps) need no lookups.
+  void update(const Trace& trace, double delta) override {
+    if (limit_ || outputs_ != 1 || dense_mode_ || sparse_.capacity() > UINT32_MAX) {
+      Representation::update(trace, delta);
+      return;
+    }
+    for (size_t i = 0; i < trace.size(); ++i) {
+      const TraceEntry& e = trace.entry(i);
+      const Projection& p = e.projection;
+      const double d = delta * e.weight;
+      if (!p.binary()) {
+        update_output(p, 0, d);
+        continue;
+      }
+      if (!std::isfinite(d)) non_finite(d);
+      const size_t n = p.indices.size();
+      if (e.cells_owner != this || e.cells_epoch != sparse_.epoch() || e.cells.size() != n) locate(e);
+      const int64_t* indices = p.indices.data();
+      const uint32_t* cells = e.cells.data();
+      for (size_t j = 0; j < n; ++j)
+        if (indices[j] != Projection::kInvalid) sparse_.value_at(cells[j]) += d;
+    }
+  }
 
   void update(const Projection& p, const Vector& delta) override {
     for (size_t o = 0; o < outputs_ && o < static_cast<size_t>(delta.size()); ++o)
@@ -190,11 +217,31 @@ class LinearRepresentation : public ParameterizedRepresentation {
     return s;
   }
 
-  void update_output(const Projection& p, size_t o, double delta) {
-    if (!std::isfinite(delta)) {
-      throw NumericError(path(), "update with a non-finite value (" + text::format_double(delta) +
-                                     "); the learning diverged");
+  [[noreturn, gnu::noinline, gnu::cold]] void non_finite(double delta) const {
+    throw NumericError(path(), "update with a non-finite value (" + text::format_double(delta) +
+                                   "); the learning diverged");
+  }
+
+  // Fills the entry's cells with the table positions of its valid indices (inserting initial
+  // values for new ones, as an update would).
+  void locate(const TraceEntry& e) {
+    const Projection& p = e.projection;
+    const size_t n = p.indices.size();
+    for (int64_t i : p.indices) check_index(i);
+    sparse_.reserve(n);
+    e.cells.resize(n);
+    for (size_t j = 0; j < n; ++j) {
+      const int64_t k = p.indices[j];
+      e.cells[j] = k == Projection::kInvalid
+                       ? 0
+                       : static_cast<uint32_t>(sparse_.locate(k, [&] { return initial(static_cast<size_t>(k)); }));
     }
+    e.cells_owner = this;
+    e.cells_epoch = sparse_.epoch();
+  }
+
+  void update_output(const Projection& p, size_t o, double delta) {
+    if (!std::isfinite(delta)) non_finite(delta);
     if (p.kind == Projection::Kind::kDense) {
       const double scale = delta / std::max(p.dense.squaredNorm(), 0.001);
       for (Eigen::Index k = 0; k < p.dense.size(); ++k)

@@ -36,6 +36,7 @@ class EnumeratedTrace : public Trace {
     const size_t s = (head_ + count_) & (ring_.size() - 1);
     TraceEntry& entry = ring_[s];
     entry.projection.assign(p);
+    entry.forget_cells();
     entry.weight = 1.0;
     entry.decay = decay;
     live_[s] = valid_indices(p);

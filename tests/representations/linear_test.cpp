@@ -7,7 +7,9 @@
 #include <fstream>
 #include <numeric>
 
+#include "grl/core/rng.h"
 #include "grl/representations/representation.h"
+#include "grl/traces/trace.h"
 #include "support/test_util.h"
 
 namespace grl {
@@ -317,6 +319,42 @@ TEST(LinearRepresentation, AHugeMemoryDoesNotAllocateItsParameters) {
   EXPECT_LT(growth_mb, 50) << "resident memory grew by " << growth_mb << " MB";
   // The initial values are still U(0, 1) (a read of 16 features has standard deviation 0.072).
   EXPECT_NEAR(sum / 5000, 0.5, 5 * 0.072 / std::sqrt(5000.0));
+}
+
+// Updating through a trace equals updating each entry with delta * weight, bit for bit, also when
+// the sparse table grows between updates (the representation keeps in each entry where its
+// parameters are), when entries lose indices to newer ones, when the trace reuses its slots, and
+// after a reset.
+TEST(LinearRepresentation, TraceUpdatesEqualUpdatingEachEntry) {
+  for (int64_t memory : {kSparseMemory, kDenseMemory}) {
+    auto a = linear_memory(memory, "", 5), b = linear_memory(memory, "", 5);
+    auto traces = testing::build("t: {type: trace/enumerated/replacing}\n");
+    Trace& trace = *traces->get<Trace>("t");
+    Representation& ra = rep(*a);
+    Representation& rb = rep(*b);
+    Rng rng(11);
+    // The feature range widens over time, so the sparse table keeps growing.
+    for (int step = 0; step < 3000; ++step) {
+      const int64_t range = std::min<int64_t>(memory, 40 + step * 4);
+      Projection p;
+      p.set_index(16);
+      for (int64_t& k : p.indices) k = static_cast<int64_t>(rng.integer(static_cast<uint64_t>(range)));
+      if (step % 7 == 3) p.indices[5] = Projection::kInvalid;
+      const double delta = rng.uniform(-1, 1);
+      ra.update(trace, delta);
+      for (size_t i = 0; i < trace.size(); ++i) rb.update(trace.entry(i).projection, delta * trace.entry(i).weight);
+      trace.add(p, step % 100 == 99 ? 0.0 : 0.6305);
+      if (step == 1500) {
+        ra.reset(0);
+        rb.reset(0);
+      }
+      if (step % 250 == 0) {
+        for (int64_t k = 0; k < range; k += 3) ASSERT_EQ(value_at(ra, k), value_at(rb, k)) << "feature " << k << " step " << step;
+      }
+    }
+    if (memory == kDenseMemory) EXPECT_TRUE(rep(*a).params() == rep(*b).params());
+    for (int64_t k = 0; k < std::min<int64_t>(memory, 12040); ++k) ASSERT_EQ(value_at(ra, k), value_at(rb, k)) << "feature " << k;
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // not allocate; inserts allocate only when the table doubles.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -94,6 +95,31 @@ class SparseMap {
     }
   }
 
+  // Slot positions, for callers that update the same keys many times: a position stays valid
+  // while epoch() is unchanged (it changes whenever the table is rebuilt, and no two tables
+  // share an epoch).
+  uint64_t epoch() const { return epoch_; }
+  // Makes room for `n` more keys, so that the next n locate() calls do not rebuild the table.
+  void reserve(size_t n) {
+    while ((size_ + n) * 2 > slots_.size()) grow();
+  }
+  // The slot position of `key`, inserting make() if absent; call reserve() first.
+  template <class Make>
+  size_t locate(int64_t key, Make make) {
+    size_t i = slot(key);
+    while (true) {
+      Slot& s = slots_[i];
+      if (s.key == key) return i;
+      if (s.key < 0) break;
+      i = (i + 1) & mask_;
+    }
+    slots_[i].key = key;
+    slots_[i].value = make();
+    ++size_;
+    return i;
+  }
+  V& value_at(size_t position) { return slots_[position].value; }
+
   size_t size() const { return size_; }
   size_t capacity() const { return slots_.size(); }
   size_t bytes() const { return slots_.size() * sizeof(Slot); }
@@ -118,6 +144,12 @@ class SparseMap {
     slots_.assign(size_t(1) << bits, Slot());
     mask_ = slots_.size() - 1;
     size_ = 0;
+    epoch_ = next_epoch();
+  }
+
+  static uint64_t next_epoch() {
+    static std::atomic<uint64_t> counter{0};
+    return counter.fetch_add(1, std::memory_order_relaxed) + 1;
   }
 
   size_t slot(int64_t key) const {
@@ -135,6 +167,7 @@ class SparseMap {
   std::vector<Slot> slots_;
   size_t mask_ = 0, size_ = 0;
   unsigned bits_ = 10, shift_ = 54;
+  uint64_t epoch_ = 0;
 };
 
 }  // namespace grl

@@ -13,6 +13,17 @@ struct TraceEntry {
   Projection projection;
   double weight = 1.0;  // product of the decays of newer entries
   double decay = 1.0;   // decay this entry was added with
+
+  // Where a representation keeps the parameters of the projection's indices (one position per
+  // index), filled and checked by the representation that updates through the trace; `owner`
+  // and `epoch` say whose positions they are. Traces call forget_cells() whenever they store a
+  // new projection in the entry (removing indices, i.e. setting them to kInvalid, keeps the
+  // remaining positions valid).
+  mutable std::vector<uint32_t> cells;
+  mutable const void* cells_owner = nullptr;
+  mutable uint64_t cells_epoch = 0;
+
+  void forget_cells() { cells_owner = nullptr; }
 };
 
 class Trace : public Configurable {
