@@ -6,11 +6,18 @@
 #include <climits>
 #include <thread>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include "grl/core/sparse_map.h"
 #include "grl/core/text.h"
 #include "grl/projectors/projector.h"
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define GRL_TILE_CODING_SIMD 1
+#else
+#define GRL_TILE_CODING_SIMD 0
+#endif
 
 namespace grl {
 namespace {
@@ -64,8 +71,9 @@ class TileCodingProjector : public Projector {
     small_wrap_ = false;
     for (int64_t w : wrap_) small_wrap_ = small_wrap_ || (w != 0 && w < tilings_);
     fastmod_m_ = UINT64_MAX / static_cast<uint64_t>(memory_) + 1;
-    prefix_h_.assign(static_cast<size_t>(tilings_), 0);
-    work_h_.assign(static_cast<size_t>(tilings_), 0);
+    configure_simd();
+    prefix_h_.assign(lanes_, 0);
+    work_h_.assign(lanes_, 0);
     claims_.clear();
     clear_cache();
     // The cache's buffers are sized here, so that filling an entry never allocates.
@@ -181,6 +189,14 @@ class TileCodingProjector : public Projector {
   void compute(const Vector& in, Projection* out, bool claim) const {
     const size_t n = static_cast<size_t>(scale_.size());
     out->set_index(static_cast<size_t>(tilings_));
+#if GRL_TILE_CODING_SIMD
+    if (simd_ && !claim) {
+      std::fill(work_h_.begin(), work_h_.end(), 449u ^ static_cast<uint32_t>(n + 1));
+      mix_simd(in, 0, n, work_h_.data());
+      finish_simd(work_h_.data(), out->indices.data());
+      return;
+    }
+#endif
     switch (n) {
       case 1: return kernel<1>(in, out->indices.data(), claim);
       case 2: return kernel<2>(in, out->indices.data(), claim);
@@ -201,6 +217,19 @@ class TileCodingProjector : public Projector {
     const size_t t = static_cast<size_t>(tilings_);
     out->set_index(t);
     const uint32_t h0 = 449u ^ static_cast<uint32_t>(n + 1);
+#if GRL_TILE_CODING_SIMD
+    if (simd_) {
+      if (!*prefix_ready) {
+        std::fill(prefix_h_.begin(), prefix_h_.end(), h0);
+        mix_simd(in, 0, prefix, prefix_h_.data());
+        *prefix_ready = true;
+      }
+      std::copy(prefix_h_.begin(), prefix_h_.end(), work_h_.begin());
+      mix_simd(in, prefix, n, work_h_.data());
+      finish_simd(work_h_.data(), out->indices.data());
+      return;
+    }
+#endif
     if (!*prefix_ready) {
       std::fill(prefix_h_.begin(), prefix_h_.end(), h0);
       mix_dims(in, 0, prefix, prefix_h_.data());
@@ -257,6 +286,106 @@ class TileCodingProjector : public Projector {
       }
     }
   }
+
+  // Eight tilings at a time in 32-bit vector lanes (AVX2, chosen at run time), for tile coding
+  // without collision detection into a power-of-two memory. The hash only uses the low 32 bits
+  // of each coordinate, and those follow from 32-bit arithmetic on the low bits of the
+  // quantised input (c = base - r, plus W when base < r), so the indices are the same as the
+  // scalar kernel's. The residues (q - j(1 + 2i)) mod T come from a table of j(1 + 2i) mod T.
+  // GRL_NO_SIMD=1 in the environment turns the vector path off (tests compare the two).
+  void configure_simd() {
+    const size_t n = static_cast<size_t>(scale_.size());
+    const size_t t = static_cast<size_t>(tilings_);
+    lanes_ = (t + 7) / 8 * 8;
+    simd_ = false;
+#if GRL_TILE_CODING_SIMD
+    const char* off = std::getenv("GRL_NO_SIMD");
+    bool ok = __builtin_cpu_supports("avx2") && !(off != nullptr && off[0] != '\0' && off[0] != '0');
+    ok = ok && safe_ == 0 && power_of_two_ && !small_wrap_;
+    for (int64_t w : wrap_) ok = ok && w < (int64_t(1) << 31);
+    simd_ = ok;
+    offsets_.assign(n * lanes_, 0);
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < t; ++j)
+        offsets_[i * lanes_ + j] = static_cast<uint32_t>((static_cast<int64_t>(j) * step_[i]) % tilings_);
+    finals_.assign(lanes_, 0);
+    finished_.assign(lanes_, 0);
+    constexpr uint32_t m = 0x5bd1e995;
+    for (size_t j = 0; j < t; ++j) {
+      uint32_t k = static_cast<uint32_t>(j);
+      k *= m;
+      k ^= k >> 24;
+      k *= m;
+      finals_[j] = k;
+    }
+    index_mask_ = static_cast<uint64_t>(memory_) - 1 >= 0xFFFFFFFFull ? 0xFFFFFFFFu
+                                                                      : static_cast<uint32_t>(memory_ - 1);
+#endif
+  }
+
+#if GRL_TILE_CODING_SIMD
+  typedef uint32_t U8 __attribute__((vector_size(32)));
+  typedef int32_t I8 __attribute__((vector_size(32)));
+
+  // mix_dims for eight tilings per vector; h has lanes_ elements.
+  __attribute__((target("avx2"))) void mix_simd(const Vector& in, size_t first, size_t last, uint32_t* h) const {
+    constexpr uint32_t m = 0x5bd1e995;
+    const int64_t t = tilings_;
+    const U8 mv = {m, m, m, m, m, m, m, m};
+    const I8 tv = I8{} + static_cast<int32_t>(t);
+    for (size_t i = first; i < last; ++i) {
+      double d = std::floor(in[static_cast<Eigen::Index>(i)] * scale_[static_cast<Eigen::Index>(i)]);
+      if (!(d >= -1e15)) d = -1e15;
+      if (d > 1e15) d = 1e15;
+      const int64_t q = static_cast<int64_t>(d);
+      const int64_t w = wrap_[i];
+      const int64_t base = w != 0 ? positive_mod(q, w) : q;
+      const I8 r0 = I8{} + static_cast<int32_t>(positive_mod(q, t));
+      const U8 base_lo = U8{} + static_cast<uint32_t>(static_cast<uint64_t>(base));
+      const I8 base_signed = I8{} + static_cast<int32_t>(w != 0 ? base : 0);  // base < W < 2^31
+      const U8 wv = U8{} + static_cast<uint32_t>(w);
+      const uint32_t* off = offsets_.data() + i * lanes_;
+      for (size_t b = 0; b < lanes_; b += 8) {
+        I8 o;
+        std::memcpy(&o, off + b, sizeof(o));
+        I8 r = r0 - o;
+        r += (r < 0) & tv;
+        U8 c = base_lo - (U8)r;
+        if (w != 0) c += (U8)(base_signed < r) & wv;
+        U8 k = c * mv;
+        k ^= k >> 24;
+        k *= mv;
+        U8 hv;
+        std::memcpy(&hv, h + b, sizeof(hv));
+        hv *= mv;
+        hv ^= k;
+        std::memcpy(h + b, &hv, sizeof(hv));
+      }
+    }
+  }
+
+  // The tiling number, the final avalanche and the index, for all tilings.
+  __attribute__((target("avx2"))) void finish_simd(const uint32_t* h, int64_t* indices) const {
+    constexpr uint32_t m = 0x5bd1e995;
+    const U8 mv = {m, m, m, m, m, m, m, m};
+    const U8 mask = U8{} + index_mask_;
+    uint32_t* done = finished_.data();
+    for (size_t b = 0; b < lanes_; b += 8) {
+      U8 hv, k;
+      std::memcpy(&hv, h + b, sizeof(hv));
+      std::memcpy(&k, finals_.data() + b, sizeof(k));
+      hv *= mv;
+      hv ^= k;
+      hv ^= hv >> 13;
+      hv *= mv;
+      hv ^= hv >> 15;
+      hv &= mask;
+      std::memcpy(done + b, &hv, sizeof(hv));
+    }
+    const size_t t = static_cast<size_t>(tilings_);
+    for (size_t j = 0; j < t; ++j) indices[j] = static_cast<int64_t>(done[j]);
+  }
+#endif
 
   // N = 0: any dimension (uses the member buffers). Coordinates are hashed as they are formed.
   template <size_t N>
@@ -360,6 +489,13 @@ class TileCodingProjector : public Projector {
   mutable std::vector<int64_t> quantized_, residue_;
   mutable Vector joined_;
   mutable std::vector<uint32_t> prefix_h_, work_h_;
+  // Vector path (configure_simd): tilings rounded up to whole vectors, per-dimension offset
+  // tables, the mixed tiling numbers, the index mask.
+  bool simd_ = false;
+  size_t lanes_ = 16;
+  std::vector<uint32_t> offsets_, finals_;
+  uint32_t index_mask_ = 0;
+  mutable std::vector<uint32_t> finished_;
   mutable SparseMap<int64_t> claims_;
   struct CacheEntry {
     Vector input;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -187,6 +188,59 @@ TEST(TileCoding, OptimisedKernelMatchesAnIndependentImplementation) {
           << "tilings " << c.tilings << " memory " << c.memory << " input " << yaml_vector(x);
     }
   }
+}
+
+// The vector kernel (AVX2, where the processor has it) and the scalar kernels (GRL_NO_SIMD=1)
+// against the independent implementation, for single inputs and for action variants (the
+// shared-prefix path), with wrapping and non-wrapping dimensions and several tiling counts.
+TEST(TileCoding, VectorAndScalarKernelsMatchTheIndependentImplementation) {
+  struct Config {
+    int tilings;
+    int64_t memory;
+    std::vector<double> resolution, wrapping;
+  };
+  const std::vector<Config> configs = {
+      {16, 8388608, {0.31415, 3.1415, 3}, {6.283, 0, 0}},  // the pendulum experiment
+      {5, 1024, {0.5, 0.25}, {20, 0}},                       // tilings not a multiple of 8
+      {24, 67108864, {0.3, 0.2, 0.9, 1.1}, {0, 0, 0, 0}},
+      {16, 1073741824, {1.0, 2.0}, {64, 0}},                 // a memory of 2^30
+      {8, 65536, {0.5, 0.5, 0.5}, {0, 0, 8}},                // wrapping the variant dimension
+  };
+  for (const char* no_simd : {"0", "1"}) {
+    setenv("GRL_NO_SIMD", no_simd, 1);
+    Rng rng(23);
+    for (const Config& c : configs) {
+      auto tree = tile_coder("  tilings: " + std::to_string(c.tilings) + "\n  memory: " +
+                             std::to_string(c.memory) + "\n  resolution: " + yaml_vector(c.resolution) +
+                             "\n  wrapping: " + yaml_vector(c.wrapping) + "\n");
+      const auto& p = *tree->get<Projector>("p");
+      const Eigen::Index n = static_cast<Eigen::Index>(c.resolution.size());
+      for (int k = 0; k < 200; ++k) {
+        std::vector<double> x;
+        Vector v(n);
+        for (Eigen::Index i = 0; i < n; ++i) {
+          // Mostly moderate inputs; sometimes huge or negative ones.
+          x.push_back(k % 50 == 0 ? rng.uniform(-1e9, 1e9) : rng.uniform(-40, 40));
+          v[i] = x.back();
+        }
+        Projection out;
+        p.project(v, &out);
+        ASSERT_EQ(out.indices, reference_indices(x, c.resolution, c.wrapping, c.tilings, c.memory))
+            << "GRL_NO_SIMD=" << no_simd << " tilings " << c.tilings << " input " << yaml_vector(x);
+        // The last dimension as three action variants.
+        std::vector<Vector> actions(3, Vector(1));
+        for (Vector& a : actions) a[0] = rng.uniform(-40, 40);
+        std::vector<Projection> variants;
+        p.project(v.head(n - 1), actions, &variants);
+        for (size_t a = 0; a < actions.size(); ++a) {
+          x.back() = actions[a][0];
+          ASSERT_EQ(variants[a].indices, reference_indices(x, c.resolution, c.wrapping, c.tilings, c.memory))
+              << "GRL_NO_SIMD=" << no_simd << " tilings " << c.tilings << " variant " << yaml_vector(x);
+        }
+      }
+    }
+  }
+  unsetenv("GRL_NO_SIMD");
 }
 
 TEST(TileCoding, ActionVariantsEqualProjectingTheJoinedInput) {
