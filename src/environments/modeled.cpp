@@ -4,6 +4,7 @@
 
 #include "grl/core/component.h"
 #include "grl/environments/environment.h"
+#include "grl/environments/rk4.h"
 #include "grl/misc/exporter.h"
 #include "grl/signals/signal.h"
 
@@ -24,6 +25,7 @@ class DynamicalModel : public Model {
     if (!(control_step_ > 0)) throw ConfigError("control_step must be positive", path());
     steps_ = config.get<int>("integration_steps");
     dynamics_ = &config.require<Dynamics>("dynamics");
+    integrable_ = dynamic_cast<const Rk4Integrable*>(dynamics_);
   }
 
   // Scalar loops: the derivative was just written element by element, and vector loads of it
@@ -33,6 +35,9 @@ class DynamicalModel : public Model {
 #endif
   double step(const Vector& state, const Vector& actuation, Vector* next) override {
     const Eigen::Index n = state.size();
+    *next = state;
+    if (integrable_ != nullptr && integrable_->integrate(control_step_ / steps_, steps_, next->data(), n, actuation))
+      return control_step_;
     if (k1_.size() != n) {
       k1_.resize(n);
       k2_.resize(n);
@@ -40,7 +45,6 @@ class DynamicalModel : public Model {
       k4_.resize(n);
       tmp_.resize(n);
     }
-    *next = state;
     switch (n) {  // fixed sizes let the compiler unroll the vector arithmetic
       case 1: integrate<1>(next, actuation); break;
       case 2: integrate<2>(next, actuation); break;
@@ -91,6 +95,7 @@ class DynamicalModel : public Model {
   }
 
   Dynamics* dynamics_ = nullptr;
+  const Rk4Integrable* integrable_ = nullptr;  // dynamics that integrate a control step themselves
   double control_step_ = 0.05;
   int steps_ = 5;
   Vector k1_, k2_, k3_, k4_, tmp_;

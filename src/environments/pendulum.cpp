@@ -4,6 +4,7 @@
 
 #include "grl/environments/environment.h"
 #include "grl/environments/regulator.h"
+#include "grl/environments/rk4.h"
 
 namespace grl {
 namespace {
@@ -12,15 +13,26 @@ constexpr double kJ = 0.000191, kM = 0.055, kG = 9.81, kL = 0.042, kB = 0.000003
                  kR = 9.5;
 constexpr double kMaxVoltage = 3.0;
 
-class PendulumDynamics : public Dynamics {
+class PendulumDynamics : public Dynamics, public Rk4Integrable {
  public:
   // State [theta, omega, t]; actuation [voltage].
   void eval(const Vector& x, const Vector& u, Vector* xd) const override {
+    derivative(x.data(), u[0], xd->data());
+  }
+
+  bool integrate(double h, int steps, double* x, Eigen::Index n, const Vector& u) const override {
+    if (n != 3 || u.size() < 1) return false;
+    const double voltage = u[0];
+    rk4_steps<3>(h, steps, x, [voltage](const double* s, double* d) { derivative(s, voltage, d); });
+    return true;
+  }
+
+ private:
+  static void derivative(const double* x, double u, double* xd) {
     const double w = x[1];
-    (*xd)[0] = w;
-    (*xd)[1] = (1.0 / kJ) * (kM * kG * kL * std::sin(x[0]) - kB * w - (kK * kK / kR) * w +
-                             (kK / kR) * u[0]);
-    (*xd)[2] = 1.0;
+    xd[0] = w;
+    xd[1] = (1.0 / kJ) * (kM * kG * kL * std::sin(x[0]) - kB * w - (kK * kK / kR) * w + (kK / kR) * u);
+    xd[2] = 1.0;
   }
 };
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 
+#include "grl/core/rng.h"
 #include "grl/environments/environment.h"
 #include "support/test_util.h"
 
@@ -391,6 +392,39 @@ TEST(PendulumRegulator, StartStates) {
   }
   EXPECT_NEAR(sum / n, 0.0, 5 * 0.2 / std::sqrt(n));
   EXPECT_NEAR(std::sqrt(sum2 / n), 0.2, 0.2 * 5 / std::sqrt(2.0 * n));
+}
+
+// model/dynamical integrates the pendulum through the dynamics' own fixed-size RK4
+// (Rk4Integrable); that must give exactly the states of the model's generic loop over
+// Dynamics::eval, written out here with the same operations in the same order.
+TEST(PendulumDynamics, FixedSizeIntegrationEqualsTheGenericLoopBitForBit) {
+  auto tree = testing::build(pendulum_yaml(kSwingup));
+  auto* model = tree->get<Model>("environment/model");
+  auto* dynamics = tree->get<Dynamics>("environment/model/dynamics");
+  ASSERT_NE(model, nullptr);
+  ASSERT_NE(dynamics, nullptr);
+  Rng rng(9);
+  Vector x(3), u(1), next(3);
+  x << kPi, 0, 0;
+  for (int k = 0; k < 500; ++k) {
+    u[0] = rng.uniform(-3, 3);
+    model->step(x, u, &next);
+    Vector r = x, k1(3), k2(3), k3(3), k4(3), t(3);
+    const double h = 0.03 / 5;
+    for (int s = 0; s < 5; ++s) {
+      dynamics->eval(r, u, &k1);
+      for (int i = 0; i < 3; ++i) k1[i] *= h, t[i] = r[i] + k1[i] / 2;
+      dynamics->eval(t, u, &k2);
+      for (int i = 0; i < 3; ++i) k2[i] *= h, t[i] = r[i] + k2[i] / 2;
+      dynamics->eval(t, u, &k3);
+      for (int i = 0; i < 3; ++i) k3[i] *= h, t[i] = r[i] + k3[i];
+      dynamics->eval(t, u, &k4);
+      for (int i = 0; i < 3; ++i) k4[i] *= h, r[i] += (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) / 6;
+    }
+    for (int i = 0; i < 3; ++i) ASSERT_EQ(next[i], r[i]) << "element " << i << " step " << k;
+    x = next;
+    if (k % 100 == 99) x << rng.uniform(-4, 4), rng.uniform(-30, 30), 0;
+  }
 }
 
 }  // namespace
