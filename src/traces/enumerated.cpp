@@ -89,14 +89,23 @@ class EnumeratedTrace : public Trace {
       }
     }
 
-    // Inserts a key that is not in the table.
-    void insert(int64_t key, uint32_t slot, uint32_t pos) {
+    // The record of `key`, or the empty record where it would be inserted (key kInvalid; fill
+    // it with occupy() or leave it empty). There is always room for one more record.
+    Record* probe(int64_t key) {
       if ((size_ + 1) * 2 > records_.size()) grow();
-      size_t i = home(key);
-      while (records_[i].key != Projection::kInvalid) i = (i + 1) & mask_;
-      records_[i] = {key, slot, pos};
+      for (size_t i = home(key);; i = (i + 1) & mask_) {
+        Record& r = records_[i];
+        if (r.key == key || r.key == Projection::kInvalid) return &r;
+      }
+    }
+
+    void occupy(Record* r, int64_t key, uint32_t slot, uint32_t pos) {
+      *r = {key, slot, pos};
       ++size_;
     }
+
+    // Inserts a key that is not in the table.
+    void insert(int64_t key, uint32_t slot, uint32_t pos) { occupy(probe(key), key, slot, pos); }
 
     // Removes a record found by find() (linear probing: later records of the cluster move up).
     void erase(Record* r) {
@@ -178,9 +187,9 @@ class EnumeratedTrace : public Trace {
     for (size_t j = 0; j < indices.size(); ++j) {
       const int64_t idx = indices[j];
       if (idx == Projection::kInvalid) continue;
-      OwnerTable::Record* r = owners_.find(idx);
-      if (r == nullptr) {
-        if (own) owners_.insert(idx, static_cast<uint32_t>(s), static_cast<uint32_t>(j));
+      OwnerTable::Record* r = owners_.probe(idx);
+      if (r->key == Projection::kInvalid) {
+        if (own) owners_.occupy(r, idx, static_cast<uint32_t>(s), static_cast<uint32_t>(j));
         continue;
       }
       if (r->slot == s) {  // a repeat within the new projection
