@@ -191,9 +191,11 @@ class TileCodingProjector : public Projector {
     out->set_index(static_cast<size_t>(tilings_));
 #if GRL_TILE_CODING_SIMD
     if (simd_ && !claim) {
-      std::fill(work_h_.begin(), work_h_.end(), 449u ^ static_cast<uint32_t>(n + 1));
-      mix_simd(in, 0, n, work_h_.data());
-      finish_simd(work_h_.data(), out->indices.data());
+      // Local buffers: projecting single inputs stays safe from several threads at once.
+      alignas(32) uint32_t h[kMaxLanes];
+      std::fill(h, h + lanes_, 449u ^ static_cast<uint32_t>(n + 1));
+      mix_simd(in, 0, n, h);
+      finish_simd(h, out->indices.data());
       return;
     }
 #endif
@@ -309,7 +311,6 @@ class TileCodingProjector : public Projector {
       for (size_t j = 0; j < t; ++j)
         offsets_[i * lanes_ + j] = static_cast<uint32_t>((static_cast<int64_t>(j) * step_[i]) % tilings_);
     finals_.assign(lanes_, 0);
-    finished_.assign(lanes_, 0);
     constexpr uint32_t m = 0x5bd1e995;
     for (size_t j = 0; j < t; ++j) {
       uint32_t k = static_cast<uint32_t>(j);
@@ -369,7 +370,7 @@ class TileCodingProjector : public Projector {
     constexpr uint32_t m = 0x5bd1e995;
     const U8 mv = {m, m, m, m, m, m, m, m};
     const U8 mask = U8{} + index_mask_;
-    uint32_t* done = finished_.data();
+    alignas(32) uint32_t done[kMaxLanes];
     for (size_t b = 0; b < lanes_; b += 8) {
       U8 hv, k;
       std::memcpy(&hv, h + b, sizeof(hv));
@@ -495,7 +496,7 @@ class TileCodingProjector : public Projector {
   size_t lanes_ = 16;
   std::vector<uint32_t> offsets_, finals_;
   uint32_t index_mask_ = 0;
-  mutable std::vector<uint32_t> finished_;
+  static constexpr size_t kMaxLanes = 4096;  // the largest number of tilings (a multiple of 8)
   mutable SparseMap<int64_t> claims_;
   struct CacheEntry {
     Vector input;
