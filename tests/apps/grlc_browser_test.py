@@ -307,6 +307,8 @@ def visualizations(args, driver, processes, reference):
     assert len(shown) >= 18, "the type list offers %d visualizations: %r" % (len(shown), shown)
     assert "visualizer/file" in types, "the type list offers no visualizer/file"
 
+    # Long enough that the run cannot end before its pictures are checked (it is stopped then).
+    page.set("experiment/trials", "1000000")
     add_top_level(page, "visualizer", "visualizer/file")
     page.set("visualizer/output", "pictures")
     page.set("visualizer/interval", "0.25")
@@ -450,7 +452,9 @@ def main():
         assert points > 100, "only %d points on the curve" % points
         print("run finished: %s; %d points on the learning curve" % (run_text, points))
 
-        # Run again and stop it from the page.
+        # Run again, long enough that it cannot finish by itself first, and stop it from the page.
+        page.set("experiment/trials", "1000000")
+        page.settle(ok=True, timeout=60)
         state_of = lambda: driver.attribute(driver.find("#run-state"), "data-state")  # noqa: E731
         driver.click(driver.find("#run"))
         wait_for(lambda: state_of() == "running" and
