@@ -1,5 +1,9 @@
 # Planar bi-rotor: fly from (-0.2, -0.2) to the origin with SARSA(lambda) and tile coding
 # (environment facts, section 10). 3x3 differential thrusts in [-0.1, 0.1] N; 3 s episodes.
+# Leaving the box |x|, |y| < 1 ends an episode early. The value function starts at zero (the
+# rewards are small, a few -0.1 per step, so a [0, 1] initialisation drowns them in noise) and
+# alpha is 0.5: with these the greedy flyer stays in the box about 48 of the 60 steps after
+# 3,000 episodes (tests/learning/flyer2d_test.cpp), with [0, 1] and 0.2 about 35.
 experiment:
   type: experiment/online_learning
   runs: 1
@@ -42,7 +46,7 @@ experiment:
       representation:
         type: representation/parameterized/linear
         init_min: [0]
-        init_max: [1]
+        init_max: [0]
         memory: experiment/agent/policy/projector/memory
         outputs: 1
       sampler:
@@ -50,7 +54,7 @@ experiment:
         epsilon: [0.05]
     predictor:
       type: predictor/sarsa
-      alpha: 0.2
+      alpha: 0.5
       gamma: 0.97
       lambda: 0.65
       projector: experiment/agent/policy/projector

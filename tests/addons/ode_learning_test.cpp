@@ -1,6 +1,6 @@
 // cfg/ode/pendulum_sarsa_tc.yaml: SARSA(lambda) with tile coding learns the swing-up on the ODE
-// pendulum scene as it does on dynamics/pendulum; cfg/ode/cart_pole_sarsa_tc.yaml runs the
-// cart-pole swing-up agent on the ODE cart-pole scene. Skipped when the ode add-on is not built.
+// pendulum scene as it does on dynamics/pendulum (cfg/ode/cart_pole_sarsa_tc.yaml is tested in
+// tests/learning/ode_cart_pole_test.cpp). Skipped when the ode add-on is not built.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,20 +34,6 @@ TEST(OdeLearning, SarsaLearnsThePendulumSceneSwingup) {
   // Seed 0 gives a mean of -1051 over the last 10 test episodes and a best of -874.
   EXPECT_GT(curve.tail(10).mean(), -1400);
   EXPECT_GT(curve.tail(10).maxCoeff(), -1000);
-}
-
-// A few learning and greedy test episodes of 200 steps: finite returns of the swing-up reward
-// (potential <= 0, -10000 once for leaving the rail), the first test still hanging down.
-TEST(OdeLearning, CartPoleSceneSwingupSampleRuns) {
-  if (Registry::instance().find("environment/ode") == nullptr)
-    GTEST_SKIP() << "the ode add-on is not built (install libode-dev)";
-  const std::string dir = testing::temp_dir("ode_cart_pole_learning");
-  const Vector curve = learn("cfg/ode/cart_pole_sarsa_tc.yaml", 22, dir + "/ode");
-  ASSERT_EQ(curve.size(), 2);
-  EXPECT_TRUE(curve.allFinite());
-  EXPECT_LT(curve.maxCoeff(), -M_PI * M_PI);
-  const double potential_min = -2 * 2.4 * 2.4 - 0.1 * 10 * 10 - M_PI * M_PI - 0.1 * 25 * M_PI * M_PI;
-  EXPECT_GT(curve.minCoeff(), 200 * 2 * potential_min - 10000);
 }
 
 }  // namespace
