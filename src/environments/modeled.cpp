@@ -151,17 +151,27 @@ class ModeledEnvironment : public Environment {
   }
 
   double step(const Vector& action, Observation* obs, double* reward, int* terminal) override {
-    prev_state_ = state_;
-    prev_actuation_ = actuation_;
-    double tau = 0;
-    for (int guard = 0; guard < 1000000; ++guard) {
-      const bool done = task_->actuate(prev_state_, state_, action, &actuation_);
-      tau += model_->step(state_, actuation_, &next_);
-      state_.swap(next_);
-      if (done) break;
+    // The previous actuation is only read by the jerk statistic: swapping the buffers keeps it
+    // without a copy (actuate() writes the whole actuation).
+    prev_actuation_.swap(actuation_);
+    // The first model step goes from the state at the start of the control step (state_) into
+    // next_; after the swap next_ holds that start state, so a task that needs a single model
+    // step per control step (all but the multi-step ones) costs no copy of the state.
+    bool done = task_->actuate(state_, state_, action, &actuation_);
+    double tau = model_->step(state_, actuation_, &next_);
+    state_.swap(next_);
+    const Vector* prev = &next_;
+    if (!done) {
+      prev_state_ = next_;
+      prev = &prev_state_;
+      for (int guard = 1; guard < 1000000 && !done; ++guard) {
+        done = task_->actuate(prev_state_, state_, action, &actuation_);
+        tau += model_->step(state_, actuation_, &next_);
+        state_.swap(next_);
+      }
     }
     task_->observe(state_, obs, terminal);
-    task_->evaluate(prev_state_, action, state_, reward);
+    task_->evaluate(*prev, action, state_, reward);
     if (prev_actuation_.size() == actuation_.size())
       jerk_ += (actuation_ - prev_actuation_).norm() * tau;
     time_ += tau;

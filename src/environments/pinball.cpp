@@ -54,26 +54,36 @@ class PinballModel : public Model {
 
   double step(const Vector& state, const Vector& a, Vector* next) override {
     require_state_size(state, 5, "pinball", path());
-    *next = state;
-    Vector& s = *next;
+    // On local copies (kept in registers), with the same operations in the same order.
+    const double ax = a[0], ay = a[1];
+    double x = state[0], y = state[1], vx = state[2], vy = state[3];
+    const double t = state[4];
     const double h = control_step_ / steps_;
     for (int i = 0; i < steps_; ++i) {
-      s[0] += s[2] * h;
-      s[1] += s[3] * h;
-      s[2] += a[0] * h;
-      s[3] += a[1] * h;
-      for (const Polygon& p : obstacles_) collide(p, &s);
+      x += vx * h;
+      y += vy * h;
+      vx += ax * h;
+      vy += ay * h;
+      for (const Polygon& p : obstacles_) collide(p, x, y, &vx, &vy);
     }
-    s[4] += control_step_;
+    if (next->size() != 5) next->resize(5);
+    Vector& s = *next;
+    s[0] = x;
+    s[1] = y;
+    s[2] = vx;
+    s[3] = vy;
+    s[4] = t + control_step_;
     return control_step_;
   }
 
  private:
-  void collide(const Polygon& poly, Vector* s) const {
-    const double px = (*s)[0], py = (*s)[1];
-    for (size_t k = 0; k < poly.size(); ++k) {
-      const Point& a = poly[(k + poly.size() - 1) % poly.size()];
-      const Point& b = poly[k];
+  void collide(const Polygon& poly, double px, double py, double* vx_out, double* vy_out) const {
+    // Edge k runs from vertex k - 1 (the last vertex for k = 0) to vertex k; the previous vertex
+    // is carried along instead of computed with a modulo (an integer division per edge).
+    const Point* prev = &poly.back();
+    for (const Point& b : poly) {
+      const Point& a = *prev;
+      prev = &b;
       const double lx = b.x - a.x, ly = b.y - a.y;
       const double l2 = lx * lx + ly * ly;
       // Projection parameter as the reference computes it: the norm of the element-wise product
@@ -90,8 +100,8 @@ class PinballModel : public Model {
       }
       if (std::sqrt(dx * dx + dy * dy) < radius_) {
         const double nx = ly, ny = -lx;
-        double& vx = (*s)[2];
-        double& vy = (*s)[3];
+        double& vx = *vx_out;
+        double& vy = *vy_out;
         if (nx * vx + ny * vy < 0) {
           const double phi = 2 * std::atan2(ny, nx) - std::atan2(vy, vx) + M_PI;
           const double speed = restitution_ * std::sqrt(vx * vx + vy * vy);

@@ -28,20 +28,24 @@ class PuddleModel : public Model {
 
   double step(const Vector& state, const Vector& u, Vector* next) override {
     require_state_size(state, 5, "puddle", path());
-    *next = state;
-    Vector& s = *next;
     const double depth = map_->height(state[0], state[1]);
     const double rho = std::pow(drag_ + (1 - drag_) * depth, 0.2);
+    // On local copies (the compiler keeps them in registers; through the vectors it would have
+    // to reload the action after every store), with the same operations in the same order.
+    const double ux = u[0], uy = u[1];
+    double s[5] = {state[0], state[1], state[2], state[3], state[4]};
     for (int i = 0; i < kSubSteps; ++i) {
       s[0] += kSubStep * s[2];
       s[1] += kSubStep * s[3];
-      s[2] = (s[2] + kSubStep * u[0]) * rho;
-      s[3] = (s[3] + kSubStep * u[1]) * rho;
+      s[2] = (s[2] + kSubStep * ux) * rho;
+      s[3] = (s[3] + kSubStep * uy) * rho;
       s[4] += kSubStep;
       for (int d = 0; d < 2; ++d) {
         if ((s[d] < 0 && s[d + 2] < 0) || (s[d] > 1 && s[d + 2] > 0)) s[d + 2] *= -0.5;
       }
     }
+    if (next->size() != 5) next->resize(5);
+    for (int i = 0; i < 5; ++i) (*next)[i] = s[i];
     return kSubStep * kSubSteps;
   }
 

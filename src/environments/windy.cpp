@@ -20,8 +20,7 @@ class WindyModel : public Model {
  public:
   double step(const Vector& state, const Vector& action, Vector* next) override {
     require_state_size(state, 3, "windy", path());
-    *next = state;
-    const double av = action[0];
+    const double av = action[0], t = state[2];
     const int a =
         std::isfinite(av) ? std::clamp(static_cast<int>(std::clamp(av, -1.0, 4.0)), 0, 3) : 0;
     int x = static_cast<int>(state[0]), y = static_cast<int>(state[1]);
@@ -41,8 +40,10 @@ class WindyModel : public Model {
         break;
     }
     y += wind;
+    if (next->size() != 3) next->resize(3);
     (*next)[0] = std::clamp(x, 0, kWidth - 1);
     (*next)[1] = std::clamp(y, 0, kHeight - 1);
+    (*next)[2] = t;
     return 1;
   }
 };
