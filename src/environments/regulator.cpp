@@ -1,5 +1,6 @@
 #include "grl/environments/regulator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "grl/core/text.h"
@@ -156,13 +157,30 @@ double cost(RegulatorTask::Cost f, double e, double p) {
 
 double RegulatorTask::regulator_reward(const Vector& state, const Vector& action) const {
   double r = 0;
-  for (Eigen::Index i = 0; i < start_.size(); ++i) {
-    const double e = (state[i] - goal_[i]) * state_scaling_[i];
-    r -= q_[i] * cost(function_, e, smoothing_);
+  const Eigen::Index n = start_.size(), m = std::min(r_.size(), action.size());
+  // The quadratic cost (the common case) in its own loops, without the per-element choice of
+  // the cost function; the same arithmetic as cost().
+  if (function_ == Cost::kQuadratic) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double e = (state[i] - goal_[i]) * state_scaling_[i];
+      r -= q_[i] * (0.5 * e * e);
+    }
+  } else {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double e = (state[i] - goal_[i]) * state_scaling_[i];
+      r -= q_[i] * cost(function_, e, smoothing_);
+    }
   }
-  for (Eigen::Index i = 0; i < r_.size() && i < action.size(); ++i) {
-    const double f = (action[i] - goal_action_[i]) * action_scaling_[i];
-    r -= r_[i] * cost(r_function_, f, smoothing_);
+  if (r_function_ == Cost::kQuadratic) {
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const double f = (action[i] - goal_action_[i]) * action_scaling_[i];
+      r -= r_[i] * (0.5 * f * f);
+    }
+  } else {
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const double f = (action[i] - goal_action_[i]) * action_scaling_[i];
+      r -= r_[i] * cost(r_function_, f, smoothing_);
+    }
   }
   return r;
 }
