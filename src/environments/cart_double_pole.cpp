@@ -113,11 +113,13 @@ class CartDoublePoleSwingupTask : public Task {
  public:
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Double("timeout", "Episode timeout", 9.99).min(0));
+    config->push_back(CRP::Int("wrap_angles", "Wrap the observed angles into [0, 2pi)", 1).range(0, 1));
     Task::request(role, config);
   }
 
   void configure(Configuration& config) override {
     timeout_ = config.get<double>("timeout");
+    wrap_ = config.get<bool>("wrap_angles");
     const Vector max = make_vector({kEndStop, 2 * M_PI, 2 * M_PI, 10, 5 * M_PI, 5 * M_PI});
     Vector min = -max;
     min[1] = min[2] = 0;
@@ -136,7 +138,10 @@ class CartDoublePoleSwingupTask : public Task {
   void observe(const Vector& s, Observation* obs, int* terminal) const override {
     require_state_size(s, 7, "cart-double-pole", path());
     obs->v.resize(6);
-    obs->v << s[0], wrap_positive(s[1] + M_PI), wrap_positive(s[2] + M_PI), s[3], s[4], s[5];
+    if (wrap_)
+      obs->v << s[0], wrap_positive(s[1] + M_PI), wrap_positive(s[2] + M_PI), s[3], s[4], s[5];
+    else
+      obs->v << s[0], s[1] + M_PI, s[2] + M_PI, s[3], s[4], s[5];
     *terminal = failed(s) ? kAbsorbing : (s[6] > timeout_ ? kTimeout : kContinue);
     obs->absorbing = *terminal == kAbsorbing;
   }
@@ -159,6 +164,7 @@ class CartDoublePoleSwingupTask : public Task {
 
  private:
   double timeout_ = 9.99;
+  bool wrap_ = true;
 };
 
 GRL_REGISTER_TYPE(CartDoublePoleSwingupTask, "task/cart_double_pole/swingup",

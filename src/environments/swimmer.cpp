@@ -239,6 +239,33 @@ class SwimmerReachingTask : public Task {
     *terminal = s[2 * d + 4] > timeout_ ? kTimeout : kContinue;
   }
 
+  // A state that gives `obs`: the observation is the state seen in the frame of segment 1, so
+  // the state is fixed up to a rotation about the target, which changes neither the dynamics nor
+  // the reward; the inverse takes theta_1 = 0 (nose at -obs[0..1], then the centre of mass and its
+  // velocity from the nose offset). Used by observation_model/fixed for planning.
+  bool invert(const Observation& obs, Vector* state, double time) const override {
+    const Eigen::Index d = d_;
+    if (obs.v.size() != 2 * d + 3) return false;
+    state->setZero(2 * d + 5);
+    Vector& s = *state;
+    for (Eigen::Index i = 0; i + 1 < d; ++i) s[3 + i] = s[2 + i] + obs.v[2 + i];
+    for (Eigen::Index i = 0; i < d; ++i) s[d + 4 + i] = obs.v[d + 3 + i];
+    double x = -obs.v[0], y = -obs.v[1], vx = obs.v[d + 1], vy = obs.v[d + 2];
+    for (Eigen::Index j = 0; j < d; ++j) {
+      const double c = std::cos(s[2 + j]), sn = std::sin(s[2 + j]), w = s[d + 4 + j];
+      x -= nose_[j] * c;
+      y -= nose_[j] * sn;
+      vx += nose_[j] * w * sn;
+      vy -= nose_[j] * w * c;
+    }
+    s[0] = x;
+    s[1] = y;
+    s[d + 2] = vx;
+    s[d + 3] = vy;
+    s[2 * d + 4] = time;
+    return true;
+  }
+
   void evaluate(const Vector& s, const Vector& a, const Vector& next,
                 double* reward) const override {
     const double d2 = next[0] * next[0] + next[1] * next[1];
