@@ -126,5 +126,41 @@ TEST(SwimmerReaching, TestStartObservationAndReward) {
   EXPECT_EQ(provided(*tree, "environment/task/observation_max")[0], 20);
 }
 
+// invert(): the observation is the state seen in the frame of segment 1, so the inverse (with
+// theta_1 = 0) is the state rotated about the target: same observation, same distance of the
+// centre of mass, and a model step from either gives the same next observation and reward.
+TEST(SwimmerReaching, InvertGivesTheStateRotatedAboutTheTarget) {
+  auto tree = build(yaml(3), 2);
+  auto* task = tree->get<Task>("environment/task");
+  auto* model = tree->get<Model>("environment/model");
+  ASSERT_TRUE(task && model);
+  const Vector s = constant({3, -4, 0.7, 1.1, 0.2, 0.3, -0.5, 0.4, -0.8, 1.2, 2.5});
+  Observation obs, back;
+  int terminal;
+  task->observe(s, &obs, &terminal);
+  Vector inv;
+  ASSERT_TRUE(task->invert(obs, &inv, 2.5));
+  ASSERT_EQ(inv.size(), 11);
+  EXPECT_EQ(inv[2], 0);
+  EXPECT_EQ(inv[10], 2.5);
+  EXPECT_NEAR(std::hypot(inv[0], inv[1]), 5, 1e-12);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(inv[3 + i] - inv[2 + i], s[3 + i] - s[2 + i], 1e-12);
+  task->observe(inv, &back, &terminal);
+  EXPECT_LT((back.v - obs.v).cwiseAbs().maxCoeff(), 1e-12);
+  const Vector u = constant({2, -3});
+  Vector next_s, next_inv;
+  model->step(s, u, &next_s);
+  model->step(inv, u, &next_inv);
+  Observation o1, o2;
+  task->observe(next_s, &o1, &terminal);
+  task->observe(next_inv, &o2, &terminal);
+  EXPECT_LT((o1.v - o2.v).cwiseAbs().maxCoeff(), 1e-9);
+  double r1, r2;
+  task->evaluate(s, u, next_s, &r1);
+  task->evaluate(inv, u, next_inv, &r2);
+  EXPECT_NEAR(r1, r2, 1e-9);
+  EXPECT_FALSE(task->invert(Observation{constant({1, 2})}, &inv, 0));
+}
+
 }  // namespace
 }  // namespace grl::testing
