@@ -4,8 +4,8 @@
 // state (environment/modeled's `state` signal, read after every step) against the bounds of
 // each system. Where a state element is not confined by the system (velocities, unwrapped
 // angles, positions of free bodies) the bound is derived from the dynamics in the comment next
-// to it; most of these use the input-power argument below. The Lua task and environment/ode are
-// soaked too, with fewer episodes (they are slower); environment/ode keeps its state inside the
+// to it; most of these use the input-power argument below. The Lua task is soaked too, and
+// environment/ode with fewer episodes (it is slower, see below); environment/ode keeps its state inside the
 // ODE world and its observations are the scene's state variables (body positions and rates),
 // so for it the state bounds are checked on the observation.
 #include <cmath>
@@ -294,15 +294,20 @@ std::vector<Soak> soaks() {
        100,
        {},
        pendulum_state(100),
-       200,
+       1000,
        "task/lua"},
+      // environment/ode soaks fewer than 1,000 episodes to keep the whole soak within about
+      // 15 s in the release build (the other soaks, Lua's 1,000 episodes included, take about
+      // 3 s together): ODE episodes are slow and get slower as the episodes go on (release
+      // build: pendulum 100 episodes 1.8 s, 200 5.6 s, 400 14 s; cart-pole 100 0.8 s, 300 4.0 s,
+      // 500 7.9 s), so 1,000 would take over a minute.
       // ODE pendulum: observation [phi, omega] with phi in [0, 2 pi]; the same motor and
       // pendulum constants as dynamics/pendulum, so the same rate bound.
       {"ode/pendulum", ode("pendulum.xml"), 100, {}, {between(0, 2 * M_PI),
-       sym(pendulum_state(100)[1].hi)}, 100, "environment/ode"},
+       sym(pendulum_state(100)[1].hi)}, 200, "environment/ode"},
       {"ode/cart_pole", ode("cart_pole.xml"), 200, {0.5, 0, inf, inf},
        {sym(2.9), between(0, 2 * M_PI), sym(speed_bound(ode_cp_e, 1)),
-        sym(speed_bound(ode_cp_e, 0.1 / 12))}, 100, "environment/ode"},
+        sym(speed_bound(ode_cp_e, 0.1 / 12))}, 300, "environment/ode"},
   };
 }
 
