@@ -9,6 +9,10 @@
 # Measured (seed 1, about 18 s): both poles end within 0.04 rad of upright with angular rates
 # below 0.06 rad/s, the cart 0.06 m from the centre, return -1906.6; with zero force the poles
 # keep hanging, return -3902.3 (tests/learning/modelbased_control_test.cpp).
+# Not robust: the start angle of pole 1 is random, and from seed 2 the optimised trajectory runs
+# into the end stop after 134 steps (the -10000 penalty is a step that iLQG's derivatives do not
+# see; return -11543), seed 3 gives -2155.1; with 50 instead of 100 iterations seed 1 also ends at
+# the end stop.
 experiment:
   type: experiment/online_learning
   runs: 1

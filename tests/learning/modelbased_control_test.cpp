@@ -67,7 +67,8 @@ TEST(SwimmerIlqg, SwimsTheNoseTowardsTheTarget) {
 // cfg/cart_double_pole/swingup_ilqg.yaml: one 200-step test episode from both poles hanging.
 // Seed 1: both poles end upright within 0.04 rad (the second after a full turn) with angular rates
 // below 0.06 rad/s, the cart 0.06 m from the centre, return -1906.6; with zero force the poles
-// keep hanging (return -3902.3). About 18 s in the release build.
+// keep hanging (return -3902.3). About 18 s in the release build. The result depends on the
+// random start angle of pole 1: from seed 2 the optimised trajectory hits the end stop.
 TEST(CartDoublePoleIlqg, SwingsBothPolesUpAndBalancesThem) {
   const EpisodeResult ctrl = run_episode("cfg/cart_double_pole/swingup_ilqg.yaml", 1, false, 1);
   const EpisodeResult idle = run_episode("cfg/cart_double_pole/swingup_ilqg.yaml", 1, true, 1);
