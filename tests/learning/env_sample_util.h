@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -19,17 +20,37 @@
 
 namespace grl::testing {
 
-inline Vector run_sample(const std::string& cfg, uint64_t seed,
-                         const std::vector<std::pair<std::string, std::string>>& overrides) {
+// A sample configuration loaded with a fixed seed and no output file, not yet instantiated.
+inline std::unique_ptr<ConfigTree> load_sample(const std::string& cfg, uint64_t seed) {
   ConfigTree::Options options;
   options.seed = seed;
   options.seed_given = true;
-  ConfigTree tree(options);
-  tree.load_file(source_path(cfg));
-  tree.override_value("experiment/output", "\"\"");
-  for (const auto& [path, value] : overrides) tree.override_value(path, value);
-  tree.instantiate();
-  auto* experiment = tree.get<Experiment>("experiment");
+  auto tree = std::make_unique<ConfigTree>(options);
+  tree->load_file(source_path(cfg));
+  tree->override_value("experiment/output", "\"\"");
+  return tree;
+}
+
+// The numeric rows of an online_learning output file (comment lines left out).
+inline std::vector<std::vector<double>> read_rows(const std::string& file) {
+  std::istringstream in(read_file(file));
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::vector<double> row;
+    for (double d; ls >> d;) row.push_back(d);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+inline Vector run_sample(const std::string& cfg, uint64_t seed,
+                         const std::vector<std::pair<std::string, std::string>>& overrides) {
+  auto tree = load_sample(cfg, seed);
+  for (const auto& [path, value] : overrides) tree->override_value(path, value);
+  tree->instantiate();
+  auto* experiment = tree->get<Experiment>("experiment");
   EXPECT_NE(experiment, nullptr);
   if (experiment == nullptr) return Vector();
   return experiment->run();
@@ -44,16 +65,7 @@ inline std::vector<std::vector<double>> run_sample_rows(
   const std::string out = temp_dir(name) + "/out";
   overrides.emplace_back("experiment/output", "\"" + out + "\"");
   run_sample(cfg, seed, overrides);
-  std::istringstream in(read_file(out + "-0.txt"));
-  std::vector<std::vector<double>> rows;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    std::vector<double> row;
-    for (double d; ls >> d;) row.push_back(d);
-    rows.push_back(row);
-  }
-  return rows;
+  return read_rows(out + "-0.txt");
 }
 
 // Learns with a sample for `trials` episodes and returns {max over the actions of the learned
@@ -62,18 +74,13 @@ inline std::vector<std::vector<double>> run_sample_rows(
 // within the test budget. Untrained values lie in the initialisation range.
 inline std::pair<double, double> start_value_and_return(const std::string& cfg, uint64_t seed,
                                                         int trials, double gamma) {
-  ConfigTree::Options options;
-  options.seed = seed;
-  options.seed_given = true;
-  ConfigTree tree(options);
-  tree.load_file(source_path(cfg));
-  tree.override_value("experiment/output", "\"\"");
-  tree.override_value("experiment/trials", std::to_string(trials));
-  tree.instantiate();
-  auto* experiment = tree.get<Experiment>("experiment");
-  auto* env = tree.get<Environment>("experiment/environment");
-  auto* agent = tree.get<Agent>("experiment/test_agent");
-  auto* q = tree.get<ValuePolicy>("experiment/test_agent/policy");
+  auto tree = load_sample(cfg, seed);
+  tree->override_value("experiment/trials", std::to_string(trials));
+  tree->instantiate();
+  auto* experiment = tree->get<Experiment>("experiment");
+  auto* env = tree->get<Environment>("experiment/environment");
+  auto* agent = tree->get<Agent>("experiment/test_agent");
+  auto* q = tree->get<ValuePolicy>("experiment/test_agent/policy");
   EXPECT_TRUE(experiment && env && agent && q);
   if (!(experiment && env && agent && q)) return {kNaN, kNaN};
   experiment->run();

@@ -18,15 +18,10 @@ struct EpisodeResult {
 // One test episode of the sample's test agent, or (zero = true) of zero actions (`actions`
 // elements) in the same environment.
 EpisodeResult run_episode(const std::string& cfg, uint64_t seed, bool zero, int actions) {
-  ConfigTree::Options options;
-  options.seed = seed;
-  options.seed_given = true;
-  ConfigTree tree(options);
-  tree.load_file(source_path(cfg));
-  tree.override_value("experiment/output", "''");
-  tree.instantiate();
-  auto* env = tree.get<Environment>("experiment/environment");
-  auto* agent = tree.get<Agent>("experiment/test_agent");
+  auto tree = load_sample(cfg, seed);
+  tree->instantiate();
+  auto* env = tree->get<Environment>("experiment/environment");
+  auto* agent = tree->get<Agent>("experiment/test_agent");
   EpisodeResult res;
   EXPECT_TRUE(env && agent);
   if (!env || !agent) return res;

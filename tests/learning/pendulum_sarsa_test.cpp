@@ -5,25 +5,13 @@
 #include <algorithm>
 #include <sstream>
 
+#include "learning/env_sample_util.h"
 #include "support/test_util.h"
 
 namespace grl {
 namespace {
 
 using Rows = std::vector<std::vector<double>>;
-
-Rows read_rows(const std::string& file) {
-  std::istringstream in(testing::read_file(file));
-  Rows rows;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    std::vector<double> row;
-    for (double d; ls >> d;) row.push_back(d);
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 // Runs grld on the reference experiment with 330 episodes (300 learning + 30 test episodes)
 // and returns the output rows.
@@ -34,7 +22,7 @@ Rows run_sarsa(int seed, const std::string& dir) {
   std::string output;
   const int status = testing::run_command(command, &output);
   EXPECT_EQ(status, 0) << command << "\n" << output;
-  return read_rows(dir + "/sarsa-0.txt");
+  return testing::read_rows(dir + "/sarsa-0.txt");
 }
 
 class PendulumSarsaLearning : public ::testing::TestWithParam<int> {};
