@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <ostream>
 
 namespace grl::text {
 
@@ -30,6 +32,32 @@ std::string format_fixed(double value, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.*f", decimals, value);
   return buf;
+}
+
+namespace {
+void put_padded(std::ostream& os, const char* begin, const char* end, int width) {
+  static constexpr char kSpaces[] = "                                ";
+  for (std::ptrdiff_t pad = width - (end - begin); pad > 0; pad -= 32)
+    os.write(kSpaces, std::min<std::ptrdiff_t>(pad, 32));
+  os.write(begin, end - begin);
+}
+}  // namespace
+
+void put_fixed(std::ostream& os, double value, int decimals, int width) {
+  char buf[400];  // the widest fixed-point double (1.8e308 with its decimals) fits
+  if (!std::isfinite(value)) {  // as printf writes them: "inf", "-inf", "nan", "-nan"
+    const char* s = std::isnan(value) ? (std::signbit(value) ? "-nan" : "nan") : (value < 0 ? "-inf" : "inf");
+    put_padded(os, s, s + std::strlen(s), width);
+    return;
+  }
+  const auto r = std::to_chars(buf, buf + sizeof(buf), value, std::chars_format::fixed, std::min(decimals, 60));
+  put_padded(os, buf, r.ptr, width);
+}
+
+void put_int(std::ostream& os, int64_t value, int width) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), value);
+  put_padded(os, buf, r.ptr, width);
 }
 
 size_t edit_distance(std::string_view a, std::string_view b) {

@@ -3,6 +3,7 @@
 #include <iomanip>
 
 #include "grl/core/component.h"
+#include "grl/core/text.h"
 #include "grl/environments/environment.h"
 #include "grl/environments/rk4.h"
 #include "grl/misc/exporter.h"
@@ -187,8 +188,10 @@ class ModeledEnvironment : public Environment {
   }
 
   void report(std::ostream& os) const override {
-    os << ' ' << std::setw(15) << std::fixed << std::setprecision(3) << learn_time_ << ' '
-       << std::setw(15) << jerk_;
+    os << ' ';
+    text::put_fixed(os, learn_time_, 3, 15);
+    os << ' ';
+    text::put_fixed(os, jerk_, 3, 15);
   }
 
  private:

@@ -7,21 +7,6 @@
 
 namespace grl {
 
-double wrap_positive(double angle) {
-  double a = std::fmod(angle, 2 * M_PI);
-  if (a < 0) a += 2 * M_PI;
-  if (a >= 2 * M_PI) a -= 2 * M_PI;
-  return a;
-}
-
-double wrap_centered(double angle) { return wrap_positive(angle + M_PI) - M_PI; }
-
-double upright_distance(double angle) {
-  double a = std::fmod(std::fabs(angle), 2 * M_PI);
-  if (a > M_PI) a -= 2 * M_PI;
-  return a;
-}
-
 void require_state_size(const Vector& state, Eigen::Index n, const char* system,
                         const std::string& path) {
   if (state.size() != n) {

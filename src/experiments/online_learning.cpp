@@ -171,10 +171,13 @@ class OnlineLearningExperiment : public Experiment {
         const int64_t trial = test_interval_ < 0 ? tt : tt + 1 - (tt + 1) / (test_interval_ + 1);
         const double wall = std::chrono::duration<double>(Clock::now() - run_start).count();
         std::ostringstream line;
-        line << std::setw(15) << trial << ' ' << std::setw(15) << ss << ' ' << std::fixed
-             << std::setprecision(3) << std::setw(15) << reward << ' ' << std::setw(15) << time
-             << ' ' << std::setw(15) << (time != 0 ? reward / time : 0.0) << ' ' << std::setw(15)
-             << wall;
+        text::put_int(line, trial, 15);
+        line << ' ';
+        text::put_int(line, ss, 15);
+        for (double v : {reward, time, time != 0 ? reward / time : 0.0, wall}) {
+          line << ' ';
+          text::put_fixed(line, v, 3, 15);
+        }
         agent_->report(line);
         environment_->report(line);
         progress.line = line.str();

@@ -1,6 +1,8 @@
 // Small text helpers shared by the configuration system and the executables.
 #pragma once
 
+#include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,6 +17,12 @@ std::string format_double(double value);
 std::string format_vector(const Vector& v);
 // Fixed-point with `decimals` digits.
 std::string format_fixed(double value, int decimals);
+// Output columns, exactly as `os << std::setw(width) << std::fixed << std::setprecision(decimals)
+// << value` (and `<< std::setw(width) << value` for integers) would write them, but through
+// std::to_chars: an output row costs a tenth of the stream formatting, and the stream's own
+// format flags are neither used nor changed.
+void put_fixed(std::ostream& os, double value, int decimals, int width);
+void put_int(std::ostream& os, int64_t value, int width);
 
 // Optimal string alignment distance (Levenshtein plus adjacent transpositions).
 size_t edit_distance(std::string_view a, std::string_view b);

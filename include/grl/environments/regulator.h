@@ -3,6 +3,7 @@
 // it, give their own defaults in request() and their observation in observe().
 #pragma once
 
+#include <cmath>
 #include <initializer_list>
 
 #include "grl/environments/environment.h"
@@ -73,13 +74,34 @@ class TwoLinkRegulatorTask : public RegulatorTask {
   mutable Vector scratch_;
 };
 
-// Helpers shared by tasks.
+// Helpers shared by tasks (inline: they run in every observation and reward).
+// std::fmod(a, 2pi) with the same bits, without the library call for |a| < 4pi: fmod is a itself
+// below 2pi, and a -+ 2pi up to 4pi, where the subtraction is exact (Sterbenz) and only the
+// sign of a zero result needs fixing.
+inline double fmod_2pi(double angle) {
+  const double m = std::fabs(angle);
+  if (m < 2 * M_PI) return angle;
+  if (m < 4 * M_PI) {
+    const double r = angle - std::copysign(2 * M_PI, angle);
+    return r == 0 ? std::copysign(0.0, angle) : r;
+  }
+  return std::fmod(angle, 2 * M_PI);
+}
 // Angle wrapped into [0, 2pi).
-double wrap_positive(double angle);
+inline double wrap_positive(double angle) {
+  double a = fmod_2pi(angle);
+  if (a < 0) a += 2 * M_PI;
+  if (a >= 2 * M_PI) a -= 2 * M_PI;
+  return a;
+}
 // Angle wrapped into [-pi, pi).
-double wrap_centered(double angle);
+inline double wrap_centered(double angle) { return wrap_positive(angle + M_PI) - M_PI; }
 // Distance from upright as the facts define it: fmod(|a|, 2pi), minus 2pi if above pi.
-double upright_distance(double angle);
+inline double upright_distance(double angle) {
+  double a = fmod_2pi(std::fabs(angle));
+  if (a > M_PI) a -= 2 * M_PI;
+  return a;
+}
 // Throws NumericError (naming `path`) unless `state` has `n` elements: a task or model was
 // combined with the wrong dynamics.
 void require_state_size(const Vector& state, Eigen::Index n, const char* system,
