@@ -65,8 +65,11 @@ class ProgressDisplay {
         run_ = p.run;
         trials_.clear();
       }
-      int64_t trial = static_cast<int64_t>(trials_.size());
-      std::istringstream(p.line) >> trial;
+      int64_t trial = p.trial;
+      if (trial < 0) {  // an experiment that does not say: read it from the line
+        trial = static_cast<int64_t>(trials_.size());
+        std::istringstream(p.line) >> trial;
+      }
       trials_.push_back(trial);
     }
     if (p.reported && !quiet_) {

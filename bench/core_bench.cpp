@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "grl/core/rng.h"
 #include "grl/core/tree.h"
 #include "grl/environments/environment.h"
 #include "grl/predictors/predictor.h"
@@ -29,16 +30,25 @@ environment:
   task: {type: task/pendulum/swingup}
 )";
 
+// The bare loop and the environment step follow the same trajectories as a random-policy grld
+// run (cfg/pendulum/random.yaml): episodes of 100 control steps from the hanging rest state,
+// each step with a voltage drawn uniformly from [-3, 3]. (The cost of libm's sin depends on its
+// argument, so a loop that drives the pendulum elsewhere is not a fair baseline.)
+constexpr int kEpisodeSteps = 100;
+
 // The same five RK4 substeps written by hand, on plain doubles.
 void Core_PendulumBareLoop(benchmark::State& state) {
   const double J = 0.000191, m = 0.055, g = 9.81, l = 0.042, b = 0.000003, K = 0.0536, R = 9.5;
-  double th = M_PI, w = 0, t = 0, u = 1.5;
+  double th = M_PI, w = 0, t = 0, u = 0;
   const double h = 0.03 / 5;
   auto f = [&](double x0, double x1, double* d0, double* d1) {
     *d0 = x1;
     *d1 = (1 / J) * (m * g * l * std::sin(x0) - b * x1 - (K * K / R) * x1 + (K / R) * u);
   };
+  Rng rng(1);
+  int k = 0;
   for (auto _ : state) {
+    u = rng.uniform(-3, 3);
     for (int s = 0; s < 5; ++s) {
       double a0, a1, b0, b1, c0, c1, d0, d1;
       f(th, w, &a0, &a1);
@@ -53,9 +63,11 @@ void Core_PendulumBareLoop(benchmark::State& state) {
       w += (a1 + 2 * b1 + 2 * c1 + d1) / 6;
       t += h;
     }
-    u = -u;
     benchmark::DoNotOptimize(th);
     benchmark::DoNotOptimize(w);
+    if (++k == kEpisodeSteps) {
+      th = M_PI, w = 0, t = 0, k = 0;
+    }
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -67,14 +79,15 @@ void Core_PendulumEnvironmentStep(benchmark::State& state) {
   auto* env = tree->get<Environment>("environment");
   Observation obs;
   env->start(0, &obs);
-  Vector action = Vector::Constant(1, 1.5);
+  Vector action(1);
   double reward;
   int terminal;
+  Rng rng(1);
   int k = 0;
   for (auto _ : state) {
+    action[0] = rng.uniform(-3, 3);
     env->step(action, &obs, &reward, &terminal);
-    action[0] = -action[0];
-    if (++k == 100) {
+    if (++k == kEpisodeSteps) {
       env->start(0, &obs);
       k = 0;
     }

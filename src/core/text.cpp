@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <ostream>
 
 namespace grl::text {
@@ -35,29 +36,78 @@ std::string format_fixed(double value, int decimals) {
 }
 
 namespace {
-void put_padded(std::ostream& os, const char* begin, const char* end, int width) {
-  static constexpr char kSpaces[] = "                                ";
-  for (std::ptrdiff_t pad = width - (end - begin); pad > 0; pad -= 32)
-    os.write(kSpaces, std::min<std::ptrdiff_t>(pad, 32));
-  os.write(begin, end - begin);
+
+// Writes [begin, end) right-aligned in `width` columns with a single stream call.
+void put_padded(std::ostream& os, char* buf, size_t cap, size_t len, int width) {
+  const size_t w = width > 0 ? static_cast<size_t>(width) : 0;
+  if (len >= w) {
+    os.write(buf, static_cast<std::streamsize>(len));
+    return;
+  }
+  if (w <= cap) {
+    std::memmove(buf + (w - len), buf, len);
+    std::memset(buf, ' ', w - len);
+    os.write(buf, static_cast<std::streamsize>(w));
+    return;
+  }
+  for (size_t pad = w - len; pad > 0;) {
+    static constexpr char kSpaces[] = "                                ";
+    const size_t n = std::min<size_t>(pad, 32);
+    os.write(kSpaces, static_cast<std::streamsize>(n));
+    pad -= n;
+  }
+  os.write(buf, static_cast<std::streamsize>(len));
 }
+
+// Fixed-point with at most 3 decimals through integers: v * 10^d needs at most 53 + 10 bits, so
+// in a long double with a 64-bit significand the product is exact, and rounding it to an
+// integer in the default mode (to nearest, ties to even) rounds the exact binary value as
+// printf does. Returns 0 when it does not apply (no such long double, or |v| too large).
+size_t fixed_by_integers(double v, int decimals, char* buf) {
+  if constexpr (std::numeric_limits<long double>::digits < 64) {
+    return 0;
+  } else {
+    static constexpr long double kScale[] = {1, 10, 100, 1000};
+    if (decimals < 0 || decimals > 3 || !(std::fabs(v) < 1e15)) return 0;
+    const long double x = static_cast<long double>(std::fabs(v)) * kScale[decimals];
+    uint64_t n = static_cast<uint64_t>(std::llrint(x));
+    char digits[24];
+    size_t k = 0;
+    do {
+      digits[k++] = static_cast<char>('0' + n % 10);
+      n /= 10;
+    } while (n != 0 || k <= static_cast<size_t>(decimals));
+    size_t len = 0;
+    if (std::signbit(v)) buf[len++] = '-';
+    while (k > static_cast<size_t>(decimals)) buf[len++] = digits[--k];
+    if (decimals > 0) {
+      buf[len++] = '.';
+      while (k > 0) buf[len++] = digits[--k];
+    }
+    return len;
+  }
+}
+
 }  // namespace
 
 void put_fixed(std::ostream& os, double value, int decimals, int width) {
   char buf[400];  // the widest fixed-point double (1.8e308 with its decimals) fits
+  size_t len = 0;
   if (!std::isfinite(value)) {  // as printf writes them: "inf", "-inf", "nan", "-nan"
     const char* s = std::isnan(value) ? (std::signbit(value) ? "-nan" : "nan") : (value < 0 ? "-inf" : "inf");
-    put_padded(os, s, s + std::strlen(s), width);
-    return;
+    len = std::strlen(s);
+    std::memcpy(buf, s, len);
+  } else if ((len = fixed_by_integers(value, decimals, buf)) == 0) {
+    len = static_cast<size_t>(
+        std::to_chars(buf, buf + sizeof(buf), value, std::chars_format::fixed, std::min(decimals, 60)).ptr - buf);
   }
-  const auto r = std::to_chars(buf, buf + sizeof(buf), value, std::chars_format::fixed, std::min(decimals, 60));
-  put_padded(os, buf, r.ptr, width);
+  put_padded(os, buf, sizeof(buf), len, width);
 }
 
 void put_int(std::ostream& os, int64_t value, int width) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), value);
-  put_padded(os, buf, r.ptr, width);
+  char buf[64];
+  const size_t len = static_cast<size_t>(std::to_chars(buf, buf + sizeof(buf), value).ptr - buf);
+  put_padded(os, buf, sizeof(buf), len, width);
 }
 
 size_t edit_distance(std::string_view a, std::string_view b) {

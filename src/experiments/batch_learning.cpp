@@ -160,6 +160,7 @@ class BatchLearningExperiment : public Experiment {
       progress.reward = reward;
       progress.last_reported = reward;
       progress.line = line.str();
+      progress.trial = bb;
       publish_progress(progress);
     }
     out.commit();

@@ -167,10 +167,15 @@ class OnlineLearningExperiment : public Experiment {
       progress.reward = reward;
       progress.reported = test || test_interval_ < 0;
       progress.line.clear();
+      progress.trial = -1;
       if (progress.reported) {
         const int64_t trial = test_interval_ < 0 ? tt : tt + 1 - (tt + 1) / (test_interval_ + 1);
         const double wall = std::chrono::duration<double>(Clock::now() - run_start).count();
-        std::ostringstream line;
+        // One stream for every row (a stream's construction costs as much as a row's numbers);
+        // reports set the format flags they use.
+        std::ostringstream& line = line_;
+        line.str(std::string());
+        line.clear();
         text::put_int(line, trial, 15);
         line << ' ';
         text::put_int(line, ss, 15);
@@ -181,6 +186,7 @@ class OnlineLearningExperiment : public Experiment {
         agent_->report(line);
         environment_->report(line);
         progress.line = line.str();
+        progress.trial = trial;
         out.write(progress.line + "\n");
         curve.push_back(reward);
         progress.last_reported = reward;
@@ -296,6 +302,7 @@ class OnlineLearningExperiment : public Experiment {
   Observation obs_;
   Action act_;
   std::vector<Vector> row_;
+  std::ostringstream line_;
 };
 
 GRL_REGISTER_TYPE(OnlineLearningExperiment, "experiment/online_learning",

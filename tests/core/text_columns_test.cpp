@@ -31,9 +31,11 @@ TEST(TextColumns, FixedMatchesStreamFormatting) {
   // signed zeros, values wider than the column, and the non-finite values.
   const double values[] = {0,       -0.0,     0.0625,  0.1875,   -0.0625, 2.5e-4,   -2.5e-4,
                            0.9995,  -0.9995,  999.9995, 1e15,    -1e15,   1.5e300,  -1903.25,
-                           123.4565, 5e-324,  -5e-324,  inf,     -inf,    std::nan(""), -std::nan("")};
+                           123.4565, 5e-324,  -5e-324,  inf,     -inf,    std::nan(""), -std::nan(""),
+                           1.0625,  1.1875,   2.5,      3.5,     -0.5,    -2.5,     999999999999999.9,
+                           1e15,    -1e15 + 0.125, 0.0005, 9.0071992547409915e15};
   for (double v : values) {
-    for (int decimals : {0, 3, 6}) {
+    for (int decimals : {0, 1, 2, 3, 4, 6}) {
       for (int width : {0, 15}) {
         EXPECT_EQ(by_columns(v, decimals, width), by_stream(v, decimals, width))
             << "value " << std::hexfloat << v << ", " << decimals << " decimals, width " << width;
@@ -43,9 +45,15 @@ TEST(TextColumns, FixedMatchesStreamFormatting) {
   std::mt19937_64 gen(7);
   std::uniform_real_distribution<double> mantissa(-1, 1);
   std::uniform_int_distribution<int> exponent(-12, 12);
+  // Random values of every magnitude, and values on the rounding ties of 1 to 3 decimals
+  // (odd multiples of 2^-k near multiples of 10^-d are exact binary ties only for d <= k).
   for (int i = 0; i < 20000; ++i) {
     const double v = std::ldexp(mantissa(gen), 3 * exponent(gen));
-    ASSERT_EQ(by_columns(v, 3, 15), by_stream(v, 3, 15)) << std::hexfloat << v;
+    for (int decimals = 0; decimals <= 4; ++decimals)
+      ASSERT_EQ(by_columns(v, decimals, 15), by_stream(v, decimals, 15)) << std::hexfloat << v;
+    const double tie = std::ldexp(std::round(std::ldexp(v, 6)) + 0.5, -6);
+    for (int decimals = 0; decimals <= 3; ++decimals)
+      ASSERT_EQ(by_columns(tie, decimals, 0), by_stream(tie, decimals, 0)) << std::hexfloat << tie;
   }
 }
 

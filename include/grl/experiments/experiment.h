@@ -26,6 +26,7 @@ struct Progress {
   double reward = 0;                   // the episode's (average) reward
   double last_reported = kNaN;         // reward of the last reported episode
   std::string line;                    // the output line, if reported
+  int64_t trial = -1;                  // its first column (the trial number), if reported
 };
 
 using ProgressListener = std::function<void(const Progress&)>;
