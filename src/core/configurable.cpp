@@ -191,28 +191,51 @@ ConfigurationRequest Configurable::current_request() const {
 }
 
 void Configurable::walk(const Configuration& message) {
-  std::vector<const Configurable*> visited;
-  walk_impl(message, &visited);
+  // Walks run at every episode end (the pause message) and on resets: the buffers are kept per
+  // thread and reused; a walk started from inside a walk (a reconfigure that walks a subtree)
+  // gets its own.
+  thread_local std::vector<const Configurable*> visited_buffer;
+  thread_local std::vector<Configurable*> pending_buffer;
+  thread_local bool in_use = false;
+  if (in_use) {
+    std::vector<const Configurable*> visited;
+    std::vector<Configurable*> pending;
+    walk_impl(message, &visited, &pending);
+    return;
+  }
+  in_use = true;
+  visited_buffer.clear();
+  pending_buffer.clear();
+  try {
+    walk_impl(message, &visited_buffer, &pending_buffer);
+  } catch (...) {
+    in_use = false;
+    throw;
+  }
+  in_use = false;
 }
 
 void Configurable::reset(int64_t run) { walk(Configuration{{"action", std::string("reset")}, {"run", run}}); }
 
-void Configurable::walk_impl(const Configuration& message,
-                             std::vector<const Configurable*>* visited) {
+void Configurable::walk_impl(const Configuration& message, std::vector<const Configurable*>* visited,
+                             std::vector<Configurable*>* pending) {
   if (std::find(visited->begin(), visited->end(), this) != visited->end()) return;
   visited->push_back(this);
-  std::vector<Configurable*> kids;
+  const size_t begin = pending->size();
   for (const auto& [name, value] : config_.entries()) {
     // Provided objects (e.g. a state signal) are owned by this object and reached as children.
     if (auto* c = std::get_if<Configurable*>(&value)) {
-      if (*c) kids.push_back(*c);
+      if (*c) pending->push_back(*c);
     } else if (auto* l = std::get_if<ObjectList>(&value)) {
       for (Configurable* x : *l)
-        if (x) kids.push_back(x);
+        if (x) pending->push_back(x);
     }
   }
-  children(&kids);
-  for (Configurable* kid : kids) kid->walk_impl(message, visited);
+  children(pending);
+  const size_t end = pending->size();
+  // Each child's walk leaves the stack as it found it, so [begin, end) stays in place.
+  for (size_t i = begin; i < end; ++i) (*pending)[i]->walk_impl(message, visited, pending);
+  pending->resize(begin);
   receive(message);
 }
 

@@ -135,11 +135,14 @@ class Configurable {
 
  protected:
   // Derived classes that own sub-objects created outside the configuration tree report them
-  // here so walk reaches them too.
+  // here (appending to `out`) so walk reaches them too.
   virtual void children(std::vector<Configurable*>* out) const {}
 
  private:
-  void walk_impl(const Configuration& message, std::vector<const Configurable*>* visited);
+  // `pending` is one stack shared by the whole walk: each object appends its children, visits
+  // them, and truncates it again, so a walk allocates nothing once the buffers have grown.
+  void walk_impl(const Configuration& message, std::vector<const Configurable*>* visited,
+                 std::vector<Configurable*>* pending);
   void receive(const Configuration& message);
 
   const TypeInfo* type_ = nullptr;
