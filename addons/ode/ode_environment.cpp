@@ -55,9 +55,11 @@ class OdeEnvironment : public Environment {
     config.set("reward_max", reward_max_);
   }
 
-  // A new run starts from a freshly built simulation: the ODE world carries state from one
-  // episode into the next (the first start after building differs in the last bits from later
-  // ones), so without this, run 2 of an experiment would not equal run 2 alone.
+  // A new run starts from a freshly built simulation, so that run 2 of an experiment equals
+  // run 2 alone: the load-time initial condition (used by every episode without `randomize`)
+  // is drawn again from the re-seeded random stream, and nothing the previous run left in the
+  // ODE world can matter. (Within a run, episodes with the same start already start from the
+  // same world: tests/addons/ode_environment_test.cpp, OdeEpisodes.)
   void reconfigure(const Configuration& config) override {
     if (config.get<std::string>("action", "") == "reset") build_simulation();
   }

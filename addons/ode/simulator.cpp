@@ -297,6 +297,14 @@ Simulator::Simulator(const XmlNode& ode, Rng* rng) : rng_(rng) {
       world_anchors_[a->str("name")] = read_vec(*a, "x", "y", "z", 0, false);
     for (const XmlNode* o : ode.all("object")) build_object(*o);
     if (const XmlNode* c = ode.child("collisions")) build_collisions(*c);
+    // One collision pass at the loaded pose. A space keeps its geoms in a list, and ODE moves a
+    // geom to the front when it moves after a pass (when it is clean); the list order is the
+    // order in which contacts are found and so the order of the contact rows in the solver.
+    // Every episode ends with a pass, so reset() finds all geoms clean and re-orders them the
+    // same way each time; without this pass the first episode after loading would find them
+    // still in creation order and differ from every later one with the same start in the last
+    // bits (the robot scene: 1e-11 after 13 steps; OdeEpisodes test).
+    collide();
   } catch (...) {
     release();
     throw;

@@ -744,6 +744,59 @@ TEST(OdeRandomize, StartsAreReproducibleAndDrawnFromTheObjectsStream) {
   }
 }
 
+// --- Episodes do not carry state -------------------------------------------------------------
+
+// One episode of at most `max_steps` steps with uniformly random actions from Rng(action_seed):
+// every observation element and reward, in order.
+std::vector<double> episode_values(Environment* env, uint64_t action_seed, double amax,
+                                   int max_steps) {
+  Rng rng(action_seed);
+  Observation obs;
+  env->start(0, &obs);
+  std::vector<double> out(obs.v.data(), obs.v.data() + obs.v.size());
+  int terminal = 0;
+  for (int k = 0; k < max_steps && terminal == 0; ++k) {
+    double reward = 0;
+    env->step(Vector::Constant(1, rng.uniform(-amax, amax)), &obs, &reward, &terminal);
+    out.insert(out.end(), obs.v.data(), obs.v.data() + obs.v.size());
+    out.push_back(reward);
+  }
+  out.push_back(terminal);
+  return out;
+}
+
+// Without randomisation every episode starts from the same world: the same actions give
+// bit-identical episodes, whether the episode is the first after loading or follows episodes
+// that drove the system elsewhere (actions 5x beyond the range; in the robot scene the poles
+// fall and the wheel hits the floor differently). Nothing of the ODE world (bodies, joints,
+// motors, contact joints, the collision spaces) leaks from one episode into the next, so every
+// episode is the same amount of work.
+TEST(OdeEpisodes, TheSameActionsGiveBitIdenticalEpisodesAfterOtherEpisodes) {
+  SKIP_WITHOUT_ODE();
+  struct Case {
+    const char* xml;
+    double amax;
+    int steps;
+  };
+  for (const Case& c : {Case{"pendulum.xml", 3, 100}, Case{"cart_pole.xml", 15, 200},
+                        Case{"robot.xml", 3, 100}}) {
+    SCOPED_TRACE(c.xml);
+    auto tree = build_ode(c.xml, 0, 5);
+    Environment* env = tree->get<Environment>("environment");
+    const std::vector<double> first = episode_values(env, 11, c.amax, c.steps);
+    EXPECT_GT(first.size(), 20u);
+    for (int round = 0; round < 3; ++round) {
+      const std::vector<double> other = episode_values(env, 100 + round, 5 * c.amax, c.steps);
+      EXPECT_NE(other, first);
+      const std::vector<double> again = episode_values(env, 11, c.amax, c.steps);
+      ASSERT_EQ(again.size(), first.size()) << "round " << round;
+      size_t differ = 0;
+      for (size_t i = 0; i < first.size(); ++i) differ += again[i] != first[i];
+      EXPECT_EQ(differ, 0u) << "round " << round << ": values differing from the first episode";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace grl
 
