@@ -4,10 +4,11 @@
 // state (environment/modeled's `state` signal, read after every step) against the bounds of
 // each system. Where a state element is not confined by the system (velocities, unwrapped
 // angles, positions of free bodies) the bound is derived from the dynamics in the comment next
-// to it; most of these use the input-power argument below. The Lua task is soaked too, and
-// environment/ode with fewer episodes (it is slower, see below); environment/ode keeps its state inside the
-// ODE world and its observations are the scene's state variables (body positions and rates),
-// so for it the state bounds are checked on the observation.
+// to it; most of these use the input-power argument below. The Lua task is soaked too, and so
+// are the two bundled environment/ode scenes, each in a test of its own (see ode_soak());
+// environment/ode keeps its state inside the ODE world and its observations are the scene's
+// state variables (body positions and rates), so for it the state bounds are checked on the
+// observation.
 #include <cmath>
 #include <iostream>
 
@@ -170,13 +171,6 @@ std::vector<Soak> soaks() {
   const std::string lua_task =
       "    type: task/lua\n    file: " + source_path("cfg/lua/pendulum_swingup.lua") +
       "\n    options: \"timeout = 2.99; randomization = 0\"\n";
-  auto ode = [](const std::string& scene) {
-    return "environment:\n  type: environment/ode\n  xml: " +
-           source_path("addons/ode/scenes/" + scene) + "\n  randomize: 1\n";
-  };
-  // ODE cart-pole: observation [x, phi, x', omega] (phi in [0, 2 pi]); the same masses, force and
-  // potential as dynamics/cart_pole, the episode ends past the rail end (|x| > 2.4).
-  const double ode_cp_e = energy_bound(0.98, 15, 1, 10);
   return {
       {"pendulum/swingup", dyn("dynamics/pendulum", "task/pendulum/swingup", 0.03), 100, {},
        pendulum_state(100)},
@@ -296,28 +290,41 @@ std::vector<Soak> soaks() {
        pendulum_state(100),
        1000,
        "task/lua"},
-      // environment/ode soaks fewer than 1,000 episodes to keep the whole soak within about
-      // 15 s in the release build (the other soaks, Lua's 1,000 episodes included, take about
-      // 3 s together): ODE episodes are slow and get slower as the episodes go on (release
-      // build: pendulum 100 episodes 1.8 s, 200 5.6 s, 400 14 s; cart-pole 100 0.8 s, 300 4.0 s,
-      // 500 7.9 s), so 1,000 would take over a minute.
-      // ODE pendulum: observation [phi, omega] with phi in [0, 2 pi]; the same motor and
-      // pendulum constants as dynamics/pendulum, so the same rate bound.
-      {"ode/pendulum", ode("pendulum.xml"), 100, {}, {between(0, 2 * M_PI),
-       sym(pendulum_state(100)[1].hi)}, 200, "environment/ode"},
-      {"ode/cart_pole", ode("cart_pole.xml"), 200, {0.5, 0, inf, inf},
-       {sym(2.9), between(0, 2 * M_PI), sym(speed_bound(ode_cp_e, 1)),
-        sym(speed_bound(ode_cp_e, 0.1 / 12))}, 300, "environment/ode"},
   };
 }
 
-TEST(RandomPolicySoak, ThousandEpisodesPerTaskStayFiniteAndInBounds) {
-  for (const Soak& soak : soaks()) {
+// The bundled environment/ode scenes (addons/ode/scenes), 1,000 episodes each like every other
+// task. Each soaks in a test of its own, so that ctest -j runs them next to the others: a control
+// step is 120 (pendulum) or 50 (cart-pole) ODE steps of about 8,000 (one body, one hinge) or
+// 16,000 (two bodies, two joints) instructions, nearly all inside dWorldStep. The work per
+// episode is constant (callgrind: 100.8 million instructions per pendulum episode for episodes
+// 1-10, 391-400 and 791-800 alike, docs/ode.md), so the soak takes about 25 s (pendulum, 101
+// control steps per episode) and 9 s (cart-pole: random forces push the cart past the rail end
+// after about 57 steps) in the release build, against 4 s for all the other soaks together.
+Soak ode_soak(const std::string& scene) {
+  const std::string yaml = "environment:\n  type: environment/ode\n  xml: " +
+                           source_path("addons/ode/scenes/" + scene) + "\n  randomize: 1\n";
+  if (scene == "pendulum.xml") {
+    // Observation [phi, omega] with phi in [0, 2 pi]; the same motor and pendulum constants as
+    // dynamics/pendulum, so the same rate bound.
+    return {"ode/pendulum", yaml, 100, {}, {between(0, 2 * M_PI), sym(pendulum_state(100)[1].hi)},
+            1000, "environment/ode"};
+  }
+  // Cart-pole: observation [x, phi, x', omega] (phi in [0, 2 pi]); the same masses, force and
+  // potential as dynamics/cart_pole, the episode ends past the rail end (|x| > 2.4).
+  const double e = energy_bound(0.98, 15, 1, 10);
+  return {"ode/cart_pole", yaml, 200, {0.5, 0, kInf, kInf},
+          {sym(2.9), between(0, 2 * M_PI), sym(speed_bound(e, 1)), sym(speed_bound(e, 0.1 / 12))},
+          1000, "environment/ode"};
+}
+
+void run_soak(const Soak& soak) {
+  {
     SCOPED_TRACE(soak.name);
     if (soak.requires_type && Registry::instance().find(soak.requires_type) == nullptr) {
       std::cout << "[  SKIPPED ] soak of " << soak.name << ": " << soak.requires_type
                 << " is not built\n";
-      continue;
+      return;
     }
     auto tree = build(soak.yaml, 42);
     auto* env = tree->get<Environment>("environment");
@@ -386,6 +393,18 @@ TEST(RandomPolicySoak, ThousandEpisodesPerTaskStayFiniteAndInBounds) {
                                    << ", outside [" << r.lo << ", " << r.hi << "]";
     }
   }
+}
+
+TEST(RandomPolicySoak, ThousandEpisodesPerTaskStayFiniteAndInBounds) {
+  for (const Soak& soak : soaks()) run_soak(soak);
+}
+
+TEST(RandomPolicySoak, OdePendulumSceneThousandEpisodesStayFiniteAndInBounds) {
+  run_soak(ode_soak("pendulum.xml"));
+}
+
+TEST(RandomPolicySoak, OdeCartPoleSceneThousandEpisodesStayFiniteAndInBounds) {
+  run_soak(ode_soak("cart_pole.xml"));
 }
 
 }  // namespace
