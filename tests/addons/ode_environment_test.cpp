@@ -778,8 +778,8 @@ TEST(OdeEpisodes, TheSameActionsGiveBitIdenticalEpisodesAfterOtherEpisodes) {
     double amax;
     int steps;
   };
-  for (const Case& c : {Case{"pendulum.xml", 3, 100}, Case{"cart_pole.xml", 15, 200},
-                        Case{"robot.xml", 3, 100}}) {
+  for (const Case& c :
+       {Case{"pendulum.xml", 3, 100}, Case{"cart_pole.xml", 15, 200}, Case{"robot.xml", 3, 100}}) {
     SCOPED_TRACE(c.xml);
     auto tree = build_ode(c.xml, 0, 5);
     Environment* env = tree->get<Environment>("environment");
