@@ -9,6 +9,7 @@
 #include "grl/core/configurable.h"
 #include "grl/core/rng.h"
 #include "grl/environments/environment.h"
+#include "support/alloc_counter.h"
 #include "support/test_util.h"
 
 namespace grl {
@@ -794,6 +795,39 @@ TEST(OdeEpisodes, TheSameActionsGiveBitIdenticalEpisodesAfterOtherEpisodes) {
       for (size_t i = 0; i < first.size(); ++i) differ += again[i] != first[i];
       EXPECT_EQ(differ, 0u) << "round " << round << ": values differing from the first episode";
     }
+  }
+}
+
+// A control step allocates nothing after the first ones (hot paths do not allocate per step):
+// ODE's step memory, the contact joint group and the expressions reuse their buffers, so a long
+// run does not grow its heap, also in the robot scene whose contacts change from step to step.
+// (start() does allocate: the assembly keeps its bookkeeping in maps.)
+TEST(OdeEpisodes, StepsDoNotAllocate) {
+  SKIP_WITHOUT_ODE();
+  if (!testing::allocation_counting_available()) GTEST_SKIP() << "no allocation counting here";
+  for (const char* xml : {"pendulum.xml", "cart_pole.xml", "robot.xml"}) {
+    SCOPED_TRACE(xml);
+    auto tree = build_ode(xml, 1, 5);
+    Environment* env = tree->get<Environment>("environment");
+    Observation obs;
+    env->start(0, &obs);
+    Rng rng(3);
+    int terminal = 0;
+    double reward = 0;
+    Vector action(1);
+    size_t n = 0;
+    for (int k = 0; k < 300; ++k) {
+      if (terminal != 0) env->start(0, &obs);
+      action[0] = rng.uniform(-3, 3);
+      if (k < 2) {  // the first steps may size buffers
+        env->step(action, &obs, &reward, &terminal);
+        continue;
+      }
+      testing::start_counting_allocations();
+      env->step(action, &obs, &reward, &terminal);
+      n += testing::stop_counting_allocations();
+    }
+    EXPECT_EQ(n, 0u);
   }
 }
 
