@@ -37,37 +37,40 @@ environment:
 // argument, so a loop that drives the pendulum elsewhere is not a fair baseline.)
 constexpr int kEpisodeSteps = 100;
 
-// The same five RK4 substeps written by hand, on plain doubles.
-void Core_PendulumBareLoop(benchmark::State& state) {
-  const double J = 0.000191, m = 0.055, g = 9.81, l = 0.042, b = 0.000003, K = 0.0536, R = 9.5;
-  double th = M_PI, w = 0, t = 0, u = 0;
-  const double h = 0.03 / 5;
-  auto f = [&](double x0, double x1, double* d0, double* d1) {
+// The same five RK4 substeps written by hand, on plain doubles: one control step of 0.03 s at
+// voltage u.
+inline void bare_pendulum_step(double* th, double* w, double u) {
+  constexpr double J = 0.000191, m = 0.055, g = 9.81, l = 0.042, b = 0.000003, K = 0.0536, R = 9.5;
+  constexpr double h = 0.03 / 5;
+  auto f = [u](double x0, double x1, double* d0, double* d1) {
     *d0 = x1;
     *d1 = (1 / J) * (m * g * l * std::sin(x0) - b * x1 - (K * K / R) * x1 + (K / R) * u);
   };
+  for (int s = 0; s < 5; ++s) {
+    double a0, a1, b0, b1, c0, c1, d0, d1;
+    f(*th, *w, &a0, &a1);
+    a0 *= h, a1 *= h;
+    f(*th + a0 / 2, *w + a1 / 2, &b0, &b1);
+    b0 *= h, b1 *= h;
+    f(*th + b0 / 2, *w + b1 / 2, &c0, &c1);
+    c0 *= h, c1 *= h;
+    f(*th + c0, *w + c1, &d0, &d1);
+    d0 *= h, d1 *= h;
+    *th += (a0 + 2 * b0 + 2 * c0 + d0) / 6;
+    *w += (a1 + 2 * b1 + 2 * c1 + d1) / 6;
+  }
+}
+
+void Core_PendulumBareLoop(benchmark::State& state) {
+  double th = M_PI, w = 0;
   Rng rng(1);
   int k = 0;
   for (auto _ : state) {
-    u = rng.uniform(-3, 3);
-    for (int s = 0; s < 5; ++s) {
-      double a0, a1, b0, b1, c0, c1, d0, d1;
-      f(th, w, &a0, &a1);
-      a0 *= h, a1 *= h;
-      f(th + a0 / 2, w + a1 / 2, &b0, &b1);
-      b0 *= h, b1 *= h;
-      f(th + b0 / 2, w + b1 / 2, &c0, &c1);
-      c0 *= h, c1 *= h;
-      f(th + c0, w + c1, &d0, &d1);
-      d0 *= h, d1 *= h;
-      th += (a0 + 2 * b0 + 2 * c0 + d0) / 6;
-      w += (a1 + 2 * b1 + 2 * c1 + d1) / 6;
-      t += h;
-    }
+    bare_pendulum_step(&th, &w, rng.uniform(-3, 3));
     benchmark::DoNotOptimize(th);
     benchmark::DoNotOptimize(w);
     if (++k == kEpisodeSteps) {
-      th = M_PI, w = 0, t = 0, k = 0;
+      th = M_PI, w = 0, k = 0;
     }
   }
   state.SetItemsProcessed(state.iterations());
@@ -337,14 +340,8 @@ class BareSarsa {
 };
 
 void Core_SarsaBareLoop(benchmark::State& state) {
-  const double J = 0.000191, m = 0.055, g = 9.81, l = 0.042, b = 0.000003, K = 0.0536, R = 9.5;
-  const double h = 0.03 / 5;
   double th = M_PI, w = 0, u = 0, reward = 0, episode_return = 0, returns = 0;
   int k = 0, episodes = 0;
-  auto f = [&](double x0, double x1, double* d0, double* d1) {
-    *d0 = x1;
-    *d1 = (1 / J) * (m * g * l * std::sin(x0) - b * x1 - (K * K / R) * x1 + (K / R) * u);
-  };
   auto wrap = [](double a) {
     a = std::fmod(a, 2 * M_PI);
     return a < 0 ? a + 2 * M_PI : a;
@@ -352,19 +349,7 @@ void Core_SarsaBareLoop(benchmark::State& state) {
   auto bare = std::make_unique<BareSarsa>();
   u = BareSarsa::kVoltages[bare->step(wrap(th + M_PI), w, 0, true)];
   for (auto _ : state) {
-    for (int s = 0; s < 5; ++s) {
-      double a0, a1, b0, b1, c0, c1, d0, d1;
-      f(th, w, &a0, &a1);
-      a0 *= h, a1 *= h;
-      f(th + a0 / 2, w + a1 / 2, &b0, &b1);
-      b0 *= h, b1 *= h;
-      f(th + b0 / 2, w + b1 / 2, &c0, &c1);
-      c0 *= h, c1 *= h;
-      f(th + c0, w + c1, &d0, &d1);
-      d0 *= h, d1 *= h;
-      th += (a0 + 2 * b0 + 2 * c0 + d0) / 6;
-      w += (a1 + 2 * b1 + 2 * c1 + d1) / 6;
-    }
+    bare_pendulum_step(&th, &w, u);
     double a = std::fmod(std::fabs(th), 2 * M_PI);
     if (a > M_PI) a -= 2 * M_PI;
     reward = -5 * a * a - 0.1 * w * w - u * u;

@@ -376,7 +376,9 @@ TEST(Visualizer, GlutWindowUnderXvfbShowsThePendulum) {
       << "set -u\n"
          // Xvfb picks a free display itself and writes its number once it accepts
          // connections (no race with other servers starting at the same time).
-         "Xvfb -displayfd 3 -screen 0 1024x480x24 -br -nolisten tcp 3>" +
+         // -noreset: by default an X server resets when its last client leaves, and refuses
+         // connections while it does, so grld could fail to connect just after the xwd probe.
+         "Xvfb -displayfd 3 -screen 0 1024x480x24 -br -nolisten tcp -noreset 3>" +
              shell_quoted(dir + "/display") + " >" + shell_quoted(dir + "/xvfb.log") +
              " 2>&1 & xvfb=$!\n"
              "for i in $(seq 600); do [ -s " +
