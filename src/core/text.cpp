@@ -37,7 +37,8 @@ std::string format_fixed(double value, int decimals) {
 
 namespace {
 
-// Writes [begin, end) right-aligned in `width` columns with a single stream call.
+// Writes buf[0, len) right-aligned in `width` columns, with one stream call when the padded text
+// fits in buf (cap bytes).
 void put_padded(std::ostream& os, char* buf, size_t cap, size_t len, int width) {
   const size_t w = width > 0 ? static_cast<size_t>(width) : 0;
   if (len >= w) {
