@@ -26,6 +26,9 @@ foreach(exe grl_tests grl_learning_tests)
   endif()
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
   target_link_libraries(${exe} PRIVATE grl GTest::gtest_main GTest::gmock)
+  # GoogleTest and Eigen are in nearly every test file; parsing them once per executable keeps the
+  # test build (most of a fresh CI run) short.
+  target_precompile_headers(${exe} PRIVATE <gtest/gtest.h> <Eigen/Core> <string> <vector> <memory>)
   target_compile_definitions(${exe} PRIVATE
     GRL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     GRL_BIN_DIR="$<TARGET_FILE_DIR:grld>")
