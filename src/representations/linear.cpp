@@ -177,15 +177,19 @@ class LinearRepresentation : public ParameterizedRepresentation {
   // Sum of the parameters at the valid indices of a binary projection (one output).
   double binary_sum(const Projection& p) const {
     if (p.indices.empty()) return 0;
-    for (int64_t i : p.indices) check_index(i);
     if (dense_mode_) {
+      for (int64_t i : p.indices) check_index(i);
       double s = 0;
       for (int64_t i : p.indices)
         if (i != Projection::kInvalid) s += dense_[static_cast<size_t>(i)];
       return s;
     }
-    return sparse_.sum(p.indices.data(), p.indices.size(),
-                       [this](int64_t k) { return initial(static_cast<size_t>(k)); });
+    // The range check is part of the lookup pass.
+    int64_t bad = Projection::kInvalid;
+    const double s = sparse_.sum(p.indices.data(), p.indices.size(),
+                                 [this](int64_t k) { return initial(static_cast<size_t>(k)); }, memory_, &bad);
+    if (bad != Projection::kInvalid) [[unlikely]] index_error(bad);
+    return s;
   }
 
   double raw(const Projection& p, size_t o) const {
@@ -250,15 +254,17 @@ class LinearRepresentation : public ParameterizedRepresentation {
     }
     if (p.weights.empty()) {
       if (!limit_ && outputs_ == 1) {  // the common case: binary features, one output
-        for (int64_t i : p.indices) check_index(i);
         if (dense_mode_) {
+          for (int64_t i : p.indices) check_index(i);
           double* w = dense_.data();
           for (int64_t i : p.indices)
             if (i != Projection::kInvalid) w[i] += delta;
-        } else {
-          sparse_.add(p.indices.data(), p.indices.size(), delta,
-                      [this](int64_t k) { return initial(static_cast<size_t>(k)); });
+          return;
         }
+        // Checked before the first change, so that a bad index changes nothing.
+        for (int64_t i : p.indices) check_index(i);
+        sparse_.add(p.indices.data(), p.indices.size(), delta,
+                    [this](int64_t k) { return initial(static_cast<size_t>(k)); });
         return;
       }
       for (int64_t i : p.indices) {

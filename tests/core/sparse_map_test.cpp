@@ -86,6 +86,24 @@ TEST(SparseMap, SumUsesInitForAbsentKeysAndSkipsNegativeOnes) {
   EXPECT_EQ(m.find(3), nullptr);
 }
 
+TEST(SparseMap, SumReportsTheFirstKeyOutsideTheLimitAndSkipsIt) {
+  SparseMap<double> m;
+  m.insert(1, 10);
+  m.insert(9, 90);
+  auto init = [](int64_t) { return 1.0; };
+  const int64_t keys[] = {1, -1, 12, 9, -3, 10};
+  int64_t bad = -1;
+  // 12, -3 and 10 are outside [0, 10); -1 is the removed mark and is not reported.
+  EXPECT_DOUBLE_EQ(m.sum(keys, 6, init, 10, &bad), 10 + 90);
+  EXPECT_EQ(bad, 12);
+  bad = -1;
+  EXPECT_DOUBLE_EQ(m.sum(keys, 4, init, 13, &bad), 10 + 1 + 90);
+  EXPECT_EQ(bad, -1);
+  const int64_t negative[] = {-3};
+  EXPECT_DOUBLE_EQ(m.sum(negative, 1, init, 13, &bad), 0);
+  EXPECT_EQ(bad, -3);
+}
+
 TEST(SparseMap, AddInsertsInitThenAdds) {
   SparseMap<double> m;
   m.insert(1, 10);

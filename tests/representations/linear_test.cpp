@@ -291,6 +291,29 @@ TEST(LinearRepresentation, IndexOutsideTheMemoryAndNonFiniteUpdatesAreErrors) {
   EXPECT_THROW(r.update(binary({5}), kInf), NumericError);
 }
 
+// The sparse table checks the range in its lookup pass: an index at the memory size, or a
+// negative one other than the removed-index mark, is refused; the mark is skipped.
+TEST(LinearRepresentation, SparseTableRefusesIndicesOutsideTheMemory) {
+  const int64_t memory = int64_t(1) << 23;
+  auto tree = linear_memory(memory);
+  auto& r = rep(*tree);
+  const double before = r.value(binary({5}));
+  for (int64_t bad : {memory, memory + 7, int64_t(-5)}) {
+    try {
+      r.value(binary({5, bad, 6}));
+      FAIL() << "index " << bad << " of memory " << memory << " should be refused";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("feature index " + std::to_string(bad) + " is outside"),
+                std::string::npos) << e.what();
+    }
+    EXPECT_THROW(r.update(binary({5, bad}), 1.0), ConfigError);
+  }
+  // A refused update changed nothing, the removed-index mark is skipped, the last index is valid.
+  EXPECT_EQ(r.value(binary({5})), before);
+  EXPECT_DOUBLE_EQ(r.value(binary({5, Projection::kInvalid})), before / 2);
+  EXPECT_NO_THROW(r.value(binary({memory - 1})));
+}
+
 long rss_kb() {
   std::ifstream in("/proc/self/status");
   std::string line;

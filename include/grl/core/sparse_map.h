@@ -57,16 +57,24 @@ class SparseMap {
     return slots_[i].value;
   }
 
-  // Sum of the values at `keys` (negative keys are skipped); absent keys contribute init(key).
+  // Sum of the values at `keys`; absent keys contribute init(key). Keys of -1 (removed) are
+  // skipped. A key outside [0, limit) other than -1 is skipped too and reported through
+  // *out_of_range (initialise it to -1; it receives the first such key), so that callers check
+  // the range in the same pass as the lookup.
   template <class Init>
-  V sum(const int64_t* keys, size_t n, Init init) const {
+  V sum(const int64_t* keys, size_t n, Init init, uint64_t limit = UINT64_MAX >> 1,
+        int64_t* out_of_range = nullptr) const {
     const Slot* slots = slots_.data();
     const size_t mask = mask_;
     const unsigned shift = shift_;
     V total = V();
     for (size_t j = 0; j < n; ++j) {
       const int64_t key = keys[j];
-      if (key < 0) continue;
+      // Negative keys are above every limit as unsigned numbers: one comparison checks both.
+      if (static_cast<uint64_t>(key) >= limit) [[unlikely]] {
+        note_out_of_range(key, out_of_range);
+        continue;
+      }
       size_t i = static_cast<size_t>((static_cast<uint64_t>(key) * kGolden) >> shift);
       while (true) {
         const Slot& s = slots[i];
@@ -150,6 +158,10 @@ class SparseMap {
   static uint64_t next_epoch() {
     static std::atomic<uint64_t> counter{0};
     return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+  }
+
+  static void note_out_of_range(int64_t key, int64_t* out_of_range) {
+    if (key != -1 && out_of_range != nullptr && *out_of_range == -1) *out_of_range = key;
   }
 
   size_t slot(int64_t key) const {
