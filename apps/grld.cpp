@@ -33,14 +33,6 @@ void on_signal(int sig) {
   grl::request_stop();
 }
 
-std::string header() {
-  std::ostringstream os;
-  os << std::setw(15) << "Trial" << ' ' << std::setw(15) << "Steps" << ' ' << std::setw(15)
-     << "Episode reward" << ' ' << std::setw(15) << "Episode time" << ' ' << std::setw(15)
-     << "Reward/s" << ' ' << std::setw(15) << "Wall time";
-  return os.str();
-}
-
 std::string human(double x) {
   char buf[32];
   if (x >= 1e6) {
@@ -74,9 +66,11 @@ class ProgressDisplay {
     }
     if (p.reported && !quiet_) {
       clear_bar();
-      if (!header_done_) {
-        std::cout << header() << '\n';
-        header_done_ = true;
+      // The experiment's column names, again whenever they change (experiment/multi interleaves
+      // the lines of different experiments).
+      if (!p.columns.empty() && p.columns != header_) {
+        std::cout << grl::column_header(p.columns, false) << '\n';
+        header_ = p.columns;
       }
       std::cout << p.line << '\n';
       std::cout.flush();
@@ -125,7 +119,8 @@ class ProgressDisplay {
   }
 
   bool bar_, quiet_;
-  bool header_done_ = false, drawn_ = false;
+  std::vector<std::string> header_;
+  bool drawn_ = false;
   int64_t run_ = -1;
   std::vector<int64_t> trials_;
   Clock::time_point start_, last_draw_;

@@ -150,6 +150,9 @@ class DynaAgent : public Agent {
        << (real_steps_ ? real_reward_ / static_cast<double>(real_steps_) : 0.0) << ' ' << std::setw(15)
        << (planned_ ? planning_reward_ / static_cast<double>(planned_) : 0.0) << ' ' << std::setw(15) << planned_;
   }
+  void report_columns(std::vector<std::string>* names) const override {
+    names->insert(names->end(), {"Real reward", "Model reward", "Planned steps"});
+  }
 
  private:
   static constexpr size_t kStarts = 1000;

@@ -96,6 +96,7 @@ class FilteringAgentT : public Base {
     agent_->end(tau, down_obs_, reward);
   }
   void report(std::ostream& os) const override { agent_->report(os); }
+  void report_columns(std::vector<std::string>* names) const override { agent_->report_columns(names); }
 
  protected:
   void configure_filter(Configuration& config) {

@@ -293,6 +293,10 @@ class SequentialMaster : public Agent {
     agent1_->report(os);
     agent2_->report(os);
   }
+  void report_columns(std::vector<std::string>* names) const override {
+    agent1_->report_columns(names);
+    agent2_->report_columns(names);
+  }
 
  protected:
   virtual void combine(Action* action) { *action = second_; }

@@ -42,6 +42,7 @@ class CompartmentalizedSubAgent : public SubAgent {
   }
   void end(double tau, const Observation& obs, double reward) override { agent_->end(tau, obs, reward); }
   void report(std::ostream& os) const override { agent_->report(os); }
+  void report_columns(std::vector<std::string>* names) const override { agent_->report_columns(names); }
 
  private:
   Vector min_, max_;
@@ -79,6 +80,7 @@ class VoluntarySubAgent : public SubAgent {
   }
   void end(double tau, const Observation& obs, double reward) override { agent_->end(tau, obs, reward); }
   void report(std::ostream& os) const override { agent_->report(os); }
+  void report_columns(std::vector<std::string>* names) const override { agent_->report_columns(names); }
 
  private:
   void split(Action* action) {

@@ -193,6 +193,9 @@ class ModeledEnvironment : public Environment {
     os << ' ';
     text::put_fixed(os, jerk_, 3, 15);
   }
+  void report_columns(std::vector<std::string>* names) const override {
+    names->insert(names->end(), {"Learn sim time", "Jerk"});
+  }
 
  private:
   Eigen::Index task_action_dims() const {

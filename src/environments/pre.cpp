@@ -57,6 +57,7 @@ class NoiseEnvironment : public Environment {
   }
 
   void report(std::ostream& os) const override { env_->report(os); }
+  void report_columns(std::vector<std::string>* names) const override { env_->report_columns(names); }
 
  private:
   void add_noise(const Vector& stddev, Vector* v) {
@@ -101,6 +102,7 @@ class ShapingEnvironment : public Environment {
   }
 
   void report(std::ostream& os) const override { env_->report(os); }
+  void report_columns(std::vector<std::string>* names) const override { env_->report_columns(names); }
 
  private:
   Environment* env_ = nullptr;

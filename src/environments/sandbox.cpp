@@ -84,6 +84,7 @@ class SandboxEnvironment : public Environment {
   void report(std::ostream& os) const override {
     os << ' ' << std::setw(15) << std::fixed << std::setprecision(3) << learn_time_;
   }
+  void report_columns(std::vector<std::string>* names) const override { names->push_back("Learn sim time"); }
 
  private:
   void export_row(const Observation& obs, const Vector& action, double reward, int terminal) {

@@ -120,6 +120,12 @@ class BatchLearningExperiment : public Experiment {
     if ((max.array() < min.array()).any()) throw ConfigError("'" + what + "_max' is below '" + what + "_min'", path());
   }
 
+  std::vector<std::string> columns() const {
+    std::vector<std::string> names = {"Batch", "Transitions", "Test reward", "Test time"};
+    test_agent_->report_columns(&names);
+    return names;
+  }
+
   std::vector<double> run_once(int64_t rr) {
     reset(rr);
     AtomicOutputFile out;
@@ -127,10 +133,7 @@ class BatchLearningExperiment : public Experiment {
       const std::string file = output_ + "-" + std::to_string(rr) + identity_ + ".txt";
       ensure_parent_directory(file);
       out.open(file);
-      std::ostringstream header;
-      header << '#' << std::setw(14) << "Batch" << ' ' << std::setw(15) << "Transitions" << ' ' << std::setw(15)
-             << "Test reward" << ' ' << std::setw(15) << "Test time";
-      out.write(header.str() + "\n");
+      out.write(column_header(columns(), true) + "\n");
     }
     std::vector<double> curve;
     Progress progress;
@@ -138,6 +141,7 @@ class BatchLearningExperiment : public Experiment {
     progress.run = rr;
     progress.runs = runs_;
     progress.episodes = batches_;
+    progress.columns = columns();
     for (int64_t bb = 0; (batches_ == 0 || bb < batches_) && !stop_requested(); ++bb) {
       for (int64_t ii = 0; ii < batch_size_; ++ii) {
         learn_random_transition();

@@ -122,7 +122,7 @@ class OnlineLearningExperiment : public Experiment {
       const std::string file = output_ + "-" + std::to_string(rr) + identity_ + ".txt";
       ensure_parent_directory(file);
       out.open(file);
-      out.write(header() + "\n");
+      out.write(column_header(columns(), true) + "\n");
     }
     if (!load_file_.empty()) {
       std::string file = load_file_;
@@ -143,6 +143,7 @@ class OnlineLearningExperiment : public Experiment {
     progress.runs = runs_;
     progress.episodes = trials_;
     progress.steps_limit = steps_;
+    progress.columns = columns();
     int64_t ss = 0;
     double ema[4] = {kNaN, kNaN, kNaN, kNaN};
     for (int64_t tt = 0; (trials_ == 0 || tt < trials_) && (steps_ == 0 || ss < steps_) && !stop_requested(); ++tt) {
@@ -283,12 +284,12 @@ class OnlineLearningExperiment : public Experiment {
     agent_->walk(Configuration{{"action", std::string("save")}, {"file", prefix}});
   }
 
-  static std::string header() {
-    std::ostringstream os;
-    os << '#' << std::setw(14) << "Trial" << ' ' << std::setw(15) << "Steps" << ' ' << std::setw(15)
-       << "Episode reward" << ' ' << std::setw(15) << "Episode time" << ' ' << std::setw(15)
-       << "Reward/s" << ' ' << std::setw(15) << "Wall time";
-    return os.str();
+  // The six columns of the facts, then those the agent's and the environment's reports append.
+  std::vector<std::string> columns() const {
+    std::vector<std::string> names = {"Trial", "Steps", "Episode reward", "Episode time", "Reward/s", "Wall time"};
+    agent_->report_columns(&names);
+    environment_->report_columns(&names);
+    return names;
   }
 
   int64_t runs_ = 1, run_offset_ = 0, trials_ = 0, steps_ = 0, rate_ = 0, test_interval_ = -1,

@@ -53,6 +53,9 @@ TEST(DynaThreads, BackgroundPlanningLearnsFromSimulatedStepsAndStopsCleanly) {
   EXPECT_TRUE(result.allFinite());
   const std::vector<double> report = report_of(*agent);
   ASSERT_EQ(report.size(), 3u);
+  std::vector<std::string> names;
+  agent->report_columns(&names);
+  EXPECT_EQ(names, (std::vector<std::string>{"Real reward", "Model reward", "Planned steps"}));
   EXPECT_TRUE(std::isfinite(report[0]) && std::isfinite(report[1]));
   EXPECT_GT(report[2], 0) << "the planning threads simulated no step";
   for (int run = 0; run < 2; ++run) {

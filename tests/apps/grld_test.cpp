@@ -95,7 +95,8 @@ TEST(Grld, RunWritesTheOutputFileAndTheConfigurationAndExitsZero) {
   EXPECT_EQ(rows[1][0], "20");
   EXPECT_EQ(rows[1][1], "2000");  // learning steps: 20 episodes of 100 steps
   EXPECT_GE(rows[0].size(), 6u);
-  EXPECT_TRUE(contains(out, "Trial")) << out;  // the header on stdout
+  EXPECT_TRUE(contains(out, "Trial")) << out;  // the header on stdout, with the environment's columns
+  EXPECT_TRUE(contains(out, " Learn sim time            Jerk")) << out;
   // The configuration is written next to the output, and is what --print shows.
   const std::string written = read_file(dir + "/out.yaml");
   ASSERT_FALSE(written.empty());

@@ -189,6 +189,33 @@ TEST(OnlineLearning, OutputLinesHaveColumnsOfWidth15AndAHeader) {
   EXPECT_EQ(line[15], ' ');
 }
 
+// The header names every column of the rows, including those the environment's report appends
+// (environment/modeled: the learning episodes' simulated time and the jerk statistic).
+TEST(OnlineLearning, TheHeaderNamesEveryColumnOfTheRows) {
+  const std::string dir = testing::temp_dir("ol-header");
+  run_file(std::string(GRL_SOURCE_DIR) + "/cfg/pendulum/random.yaml",
+           {{"experiment/trials", "2"}, {"experiment/output", dir + "/out"}});
+  std::istringstream in(testing::read_file(dir + "/out-0.txt"));
+  std::string header, line;
+  std::getline(in, header);
+  std::getline(in, line);
+  ASSERT_EQ(header.substr(0, 1), "#");
+  // Fields of 15 characters and a separating space, like the values under them.
+  std::vector<std::string> names;
+  for (size_t at = 0; at < header.size(); at += 16) {
+    std::string name = header.substr(at, 15);
+    if (at == 0) name[0] = ' ';
+    names.push_back(name.substr(name.find_first_not_of(' ')));
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"Trial", "Steps", "Episode reward", "Episode time", "Reward/s",
+                                             "Wall time", "Learn sim time", "Jerk"}));
+  std::istringstream values(line);
+  size_t columns = 0;
+  for (std::string v; values >> v;) ++columns;
+  EXPECT_EQ(columns, names.size()) << header << "\n" << line;
+  EXPECT_EQ(header.size(), line.size());
+}
+
 TEST(OnlineLearning, TestTrialsAreAveragedAndStartWithTheirIndex) {
   const std::string dir = testing::temp_dir("ol-test-trials");
   Experimented r =

@@ -205,6 +205,9 @@ class CommunicatorEnvironment : public Environment {
     os << ' ' << std::setw(15) << std::fixed << std::setprecision(6) << (delays_ ? delay_sum_ / delays_ : 0.0) << ' '
        << std::setw(15) << delay_max_;
   }
+  void report_columns(std::vector<std::string>* names) const override {
+    if (benchmark_) names->insert(names->end(), {"Mean delay", "Max delay"});
+  }
 
  private:
   // Receives the next message; returns the seconds since the previous one.

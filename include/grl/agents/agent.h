@@ -17,6 +17,8 @@ class Agent : public Configurable {
   virtual void end(double tau, const Observation& obs, double reward) = 0;
   // Appends extra columns to the experiment's output line.
   virtual void report(std::ostream& os) const {}
+  // Appends the names of the columns report() writes, in order (for the output's header line).
+  virtual void report_columns(std::vector<std::string>* names) const {}
 };
 
 // agent/sub/*: an agent that states how confident it is to act at an observation; master agents

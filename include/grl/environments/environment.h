@@ -18,6 +18,8 @@ class Environment : public Configurable {
   virtual double step(const Vector& action, Observation* obs, double* reward, int* terminal) = 0;
   // Appends extra columns to the experiment's output line.
   virtual void report(std::ostream& os) const {}
+  // Appends the names of the columns report() writes, in order (for the output's header line).
+  virtual void report_columns(std::vector<std::string>* names) const {}
 };
 
 // Equations of motion: the state derivative. State vectors carry time as their last element

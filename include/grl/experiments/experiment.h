@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "grl/core/configurable.h"
 
@@ -27,7 +28,13 @@ struct Progress {
   double last_reported = kNaN;         // reward of the last reported episode
   std::string line;                    // the output line, if reported
   int64_t trial = -1;                  // its first column (the trial number), if reported
+  std::vector<std::string> columns;    // names of the line's columns
 };
+
+// The header of an experiment's output lines: the column names right-aligned in 15 characters
+// (the values' width), separated by a space. With `comment`, the line starts with '#' in place
+// of the first name's padding, so that readers of the data file skip it.
+std::string column_header(const std::vector<std::string>& names, bool comment);
 
 using ProgressListener = std::function<void(const Progress&)>;
 // Installs the listener (nullptr removes it). Calls are serialised.
