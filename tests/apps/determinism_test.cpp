@@ -21,8 +21,11 @@ std::string short_run(const std::string& file) {
   const std::string text = read_file(file);
   if (text.find("experiment/batch_learning") != std::string::npos)
     return "experiment/batches=2 experiment/batch_size=200 experiment/output=out";
-  // Episodes of 0.45 s (15 steps) keep the planners (mcts, uct) short.
-  std::string args = "experiment/output=out experiment/environment/task/timeout=0.45";
+  // Episodes of 0.45 s (15 steps) keep the planners (mcts, uct) short. A wrapper
+  // (environment/pre/*) holds the modeled environment one level down.
+  const bool wrapped = text.find("type: environment/pre/") != std::string::npos;
+  std::string args = std::string("experiment/output=out experiment/environment/") +
+                     (wrapped ? "environment/" : "") + "task/timeout=0.45";
   if (text.find("\n  trials: 1\n") == std::string::npos) args += " experiment/trials=3";
   if (text.find("\n  test_interval: 10\n") != std::string::npos) args += " experiment/test_interval=1";
   return args;
@@ -47,7 +50,8 @@ std::string without_wall_time(const std::string& text) {
   return out.str();
 }
 
-// Runs grld on `config` with output in `dir`; returns the output files' contents by name.
+// Runs grld on `config` with output in `dir`; returns the contents of its output files
+// (experiment rows, .txt, and transition logs, .csv) by name.
 std::vector<std::pair<std::string, std::string>> run(const std::string& config,
                                                      const std::string& dir,
                                                      const std::string& extra) {
@@ -59,8 +63,9 @@ std::vector<std::pair<std::string, std::string>> run(const std::string& config,
   std::vector<std::pair<std::string, std::string>> files;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    if (name.size() > 4 && name.substr(name.size() - 4) == ".txt")
-      files.emplace_back(name, without_wall_time(read_file(e.path().string())));
+    const std::string suffix = name.size() > 4 ? name.substr(name.size() - 4) : "";
+    if (suffix == ".txt") files.emplace_back(name, without_wall_time(read_file(e.path().string())));
+    if (suffix == ".csv") files.emplace_back(name, read_file(e.path().string()));
   }
   std::sort(files.begin(), files.end());
   return files;
