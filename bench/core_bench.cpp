@@ -159,34 +159,16 @@ BENCHMARK(Core_SarsaUpdate);
 // trace), one item per learning step. The "return" counter is the mean return of the episodes
 // finished in the last repetition: both learn, so both must improve on the untrained -4200.
 
-const char* kSarsaTc = R"(
-environment:
-  type: environment/modeled
-  model: {type: model/dynamical, control_step: 0.03, integration_steps: 5, dynamics: {type: dynamics/pendulum}}
-  task: {type: task/pendulum/swingup, timeout: 2.99}
-agent:
-  type: agent/td
-  policy:
-    type: mapping/policy/value/q
-    discretizer: {type: discretizer/uniform, min: [-3], max: [3], steps: [3]}
-    projector: {type: projector/tile_coding, tilings: 16, memory: 8388608, safe: 0, resolution: [0.31415, 3.1415, 3], wrapping: [6.283, 0, 0]}
-    representation: {type: representation/parameterized/linear, init_min: [0], init_max: [1], memory: 8388608, outputs: 1}
-    sampler: {type: sampler/epsilon_greedy, epsilon: [0.05]}
-  predictor:
-    type: predictor/sarsa
-    alpha: 0.2
-    gamma: 0.97
-    lambda: 0.65
-    projector: agent/policy/projector
-    representation: agent/policy/representation
-    trace: {type: trace/enumerated/replacing}
-)";
 
-// Environment::step + Agent::step, as online_learning runs them (without its bookkeeping).
+// Environment::step + Agent::step of cfg/pendulum/sarsa_tc.yaml itself, as online_learning runs
+// them (without its bookkeeping).
 void Core_SarsaLearningStep(benchmark::State& state) {
-  auto tree = build(kSarsaTc);
-  auto* env = tree->get<Environment>("environment");
-  auto* agent = tree->get<Agent>("agent");
+  ConfigTree tree;
+  tree.load_file(GRL_SOURCE_DIR "/cfg/pendulum/sarsa_tc.yaml");
+  tree.override_value("experiment/output", "\"\"");
+  tree.instantiate();
+  auto* env = tree.get<Environment>("experiment/environment");
+  auto* agent = tree.get<Agent>("experiment/agent");
   Observation obs;
   Action act;
   double reward = 0, episode_return = 0, returns = 0;

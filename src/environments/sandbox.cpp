@@ -2,9 +2,8 @@
 // (non-Markov from the outside); otherwise it behaves like environment/modeled (facts 0.2).
 #include "grl/environments/sandbox.h"
 
-#include <iomanip>
-
 #include "grl/core/component.h"
+#include "grl/core/text.h"
 #include "grl/environments/environment.h"
 #include "grl/misc/exporter.h"
 #include "grl/signals/signal.h"
@@ -82,7 +81,8 @@ class SandboxEnvironment : public Environment {
   }
 
   void report(std::ostream& os) const override {
-    os << ' ' << std::setw(15) << std::fixed << std::setprecision(3) << learn_time_;
+    os << ' ';
+    text::put_fixed(os, learn_time_, 3, 15);
   }
   void report_columns(std::vector<std::string>* names) const override { names->push_back("Learn sim time"); }
 

@@ -254,17 +254,16 @@ class LinearRepresentation : public ParameterizedRepresentation {
     }
     if (p.weights.empty()) {
       if (!limit_ && outputs_ == 1) {  // the common case: binary features, one output
+        // Checked before the first change, so that a bad index changes nothing.
+        for (int64_t i : p.indices) check_index(i);
         if (dense_mode_) {
-          for (int64_t i : p.indices) check_index(i);
           double* w = dense_.data();
           for (int64_t i : p.indices)
             if (i != Projection::kInvalid) w[i] += delta;
-          return;
+        } else {
+          sparse_.add(p.indices.data(), p.indices.size(), delta,
+                      [this](int64_t k) { return initial(static_cast<size_t>(k)); });
         }
-        // Checked before the first change, so that a bad index changes nothing.
-        for (int64_t i : p.indices) check_index(i);
-        sparse_.add(p.indices.data(), p.indices.size(), delta,
-                    [this](int64_t k) { return initial(static_cast<size_t>(k)); });
         return;
       }
       for (int64_t i : p.indices) {
