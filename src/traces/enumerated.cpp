@@ -90,9 +90,11 @@ class EnumeratedTrace : public Trace {
     }
 
     // The record of `key`, or the empty record where it would be inserted (key kInvalid; fill
-    // it with occupy() or leave it empty). There is always room for one more record.
+    // it with occupy() or leave it empty). There is always room for one more record. The table
+    // is at most a quarter full (and has at least 1024 records, 16 KB), so that most probes
+    // end at the first record.
     Record* probe(int64_t key) {
-      if ((size_ + 1) * 2 > records_.size()) grow();
+      if ((size_ + 1) * 4 > records_.size()) grow();
       for (size_t i = home(key);; i = (i + 1) & mask_) {
         Record& r = records_[i];
         if (r.key == key || r.key == Projection::kInvalid) return &r;
@@ -133,7 +135,7 @@ class EnumeratedTrace : public Trace {
     void grow() {
       std::vector<Record> old;
       old.swap(records_);
-      records_.assign(std::max<size_t>(256, old.size() * 2), Record{Projection::kInvalid, 0, 0});
+      records_.assign(std::max<size_t>(1024, old.size() * 2), Record{Projection::kInvalid, 0, 0});
       mask_ = records_.size() - 1;
       size_ = 0;
       for (const Record& r : old)

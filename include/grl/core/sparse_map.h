@@ -46,7 +46,7 @@ class SparseMap {
       if (s.key < 0) break;
       i = (i + 1) & mask_;
     }
-    if ((size_ + 1) * 2 > slots_.size()) {
+    if ((size_ + 1) * kLoad > slots_.size()) {
       grow();
       return insert_with(key, make, created);
     }
@@ -109,7 +109,7 @@ class SparseMap {
   uint64_t epoch() const { return epoch_; }
   // Makes room for `n` more keys, so that the next n locate() calls do not rebuild the table.
   void reserve(size_t n) {
-    while ((size_ + n) * 2 > slots_.size()) grow();
+    while ((size_ + n) * kLoad > slots_.size()) grow();
   }
   // The slot position of `key`, inserting make() if absent; call reserve() first.
   template <class Make>
@@ -141,6 +141,9 @@ class SparseMap {
 
  private:
   static constexpr uint64_t kGolden = 0x9E3779B97F4A7C15ULL;
+  // The table doubles before it is more than 1/kLoad full: at a quarter full, most lookups end
+  // at their first slot, so the probe loop's branches are predictable.
+  static constexpr size_t kLoad = 4;
   struct Slot {
     int64_t key = -1;
     V value = V();
