@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "grl/agents/agent.h"
+#include "grl/core/math.h"
 #include "grl/core/rng.h"
 #include "grl/core/tree.h"
 #include "grl/environments/environment.h"
@@ -37,14 +38,24 @@ environment:
 // argument, so a loop that drives the pendulum elsewhere is not a fair baseline.)
 constexpr int kEpisodeSteps = 100;
 
+// The sine of the loop: grl::sine (include/grl/core/math.h), which dynamics/pendulum uses, or
+// the C library's sin for comparison with loops written against it.
+struct GrlSine {
+  static double f(double x) { return sine(x); }
+};
+struct LibmSin {
+  static double f(double x) { return std::sin(x); }
+};
+
 // The same five RK4 substeps written by hand, on plain doubles: one control step of 0.03 s at
 // voltage u.
+template <class Sin = GrlSine>
 inline void bare_pendulum_step(double* th, double* w, double u) {
   constexpr double J = 0.000191, m = 0.055, g = 9.81, l = 0.042, b = 0.000003, K = 0.0536, R = 9.5;
   constexpr double h = 0.03 / 5;
   auto f = [u](double x0, double x1, double* d0, double* d1) {
     *d0 = x1;
-    *d1 = (1 / J) * (m * g * l * std::sin(x0) - b * x1 - (K * K / R) * x1 + (K / R) * u);
+    *d1 = (1 / J) * (m * g * l * Sin::f(x0) - b * x1 - (K * K / R) * x1 + (K / R) * u);
   };
   for (int s = 0; s < 5; ++s) {
     double a0, a1, b0, b1, c0, c1, d0, d1;
@@ -61,12 +72,13 @@ inline void bare_pendulum_step(double* th, double* w, double u) {
   }
 }
 
-void Core_PendulumBareLoop(benchmark::State& state) {
+template <class Sin>
+void pendulum_bare_loop(benchmark::State& state) {
   double th = M_PI, w = 0;
   Rng rng(1);
   int k = 0;
   for (auto _ : state) {
-    bare_pendulum_step(&th, &w, rng.uniform(-3, 3));
+    bare_pendulum_step<Sin>(&th, &w, rng.uniform(-3, 3));
     benchmark::DoNotOptimize(th);
     benchmark::DoNotOptimize(w);
     if (++k == kEpisodeSteps) {
@@ -75,7 +87,10 @@ void Core_PendulumBareLoop(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+void Core_PendulumBareLoop(benchmark::State& state) { pendulum_bare_loop<GrlSine>(state); }
 BENCHMARK(Core_PendulumBareLoop);
+void Core_PendulumBareLoopLibmSin(benchmark::State& state) { pendulum_bare_loop<LibmSin>(state); }
+BENCHMARK(Core_PendulumBareLoopLibmSin);
 
 // One control step through the Environment interface (model + task + state signal).
 void Core_PendulumEnvironmentStep(benchmark::State& state) {

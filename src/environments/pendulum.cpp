@@ -2,6 +2,7 @@
 // task/pendulum/swingup and task/pendulum/regulator. theta = 0 is upright.
 #include <cmath>
 
+#include "grl/core/math.h"
 #include "grl/environments/environment.h"
 #include "grl/environments/regulator.h"
 #include "grl/environments/rk4.h"
@@ -31,7 +32,7 @@ class PendulumDynamics : public Dynamics, public Rk4Integrable {
   static void derivative(const double* x, double u, double* xd) {
     const double w = x[1];
     xd[0] = w;
-    xd[1] = (1.0 / kJ) * (kM * kG * kL * std::sin(x[0]) - kB * w - (kK * kK / kR) * w + (kK / kR) * u);
+    xd[1] = (1.0 / kJ) * (kM * kG * kL * sine(x[0]) - kB * w - (kK * kK / kR) * w + (kK / kR) * u);
     xd[2] = 1.0;
   }
 };
