@@ -39,10 +39,10 @@ class EnumeratedTrace : public Trace {
     entry.forget_cells();
     entry.weight = 1.0;
     entry.decay = decay;
-    live_[s] = valid_indices(p);
     duplicates_[s] = false;
     if (weighted(p)) ++weighted_;
-    if (remove) replace_binary(s);
+    // replace_binary counts the valid indices on its way.
+    live_[s] = remove ? replace_binary(s) : valid_indices(p);
     ++count_;
     total_decay_ *= decay;
     while (total_decay_ < threshold_ && count_ > 1) {
@@ -89,12 +89,16 @@ class EnumeratedTrace : public Trace {
       }
     }
 
+    // Makes room for n more records.
+    void reserve(size_t n) {
+      while ((size_ + n) * 4 > records_.size()) grow();
+    }
+
     // The record of `key`, or the empty record where it would be inserted (key kInvalid; fill
-    // it with occupy() or leave it empty). There is always room for one more record. The table
-    // is at most a quarter full (and has at least 1024 records, 16 KB), so that most probes
-    // end at the first record.
+    // it with occupy() or leave it empty); call reserve() first. The table is at most a
+    // quarter full (and has at least 1024 records, 16 KB), so that most probes end at the
+    // first record.
     Record* probe(int64_t key) {
-      if ((size_ + 1) * 4 > records_.size()) grow();
       for (size_t i = home(key);; i = (i + 1) & mask_) {
         Record& r = records_[i];
         if (r.key == key || r.key == Projection::kInvalid) return &r;
@@ -107,7 +111,10 @@ class EnumeratedTrace : public Trace {
     }
 
     // Inserts a key that is not in the table.
-    void insert(int64_t key, uint32_t slot, uint32_t pos) { occupy(probe(key), key, slot, pos); }
+    void insert(int64_t key, uint32_t slot, uint32_t pos) {
+      reserve(1);
+      occupy(probe(key), key, slot, pos);
+    }
 
     // Removes a record found by find() (linear probing: later records of the cluster move up).
     void erase(Record* r) {
@@ -181,14 +188,18 @@ class EnumeratedTrace : public Trace {
   }
 
   // The new entry at slot s (a binary or weighted index projection) replaces its indices in the
-  // older binary entries; a binary new entry becomes their owner.
-  void replace_binary(size_t s) {
+  // older binary entries; a binary new entry becomes their owner. Returns the number of valid
+  // indices of the new entry.
+  size_t replace_binary(size_t s) {
     TraceEntry& entry = ring_[s];
     const bool own = entry.projection.weights.empty();
     const std::vector<int64_t>& indices = entry.projection.indices;
+    owners_.reserve(indices.size());
+    size_t valid = 0;
     for (size_t j = 0; j < indices.size(); ++j) {
       const int64_t idx = indices[j];
       if (idx == Projection::kInvalid) continue;
+      ++valid;
       OwnerTable::Record* r = owners_.probe(idx);
       if (r->key == Projection::kInvalid) {
         if (own) owners_.occupy(r, idx, static_cast<uint32_t>(s), static_cast<uint32_t>(j));
@@ -206,6 +217,7 @@ class EnumeratedTrace : public Trace {
         owners_.erase(r);
       }
     }
+    return valid;
   }
 
   // Removes index idx (at position pos, and at its repeats) from the binary entry at slot s.
