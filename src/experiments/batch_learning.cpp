@@ -128,12 +128,13 @@ class BatchLearningExperiment : public Experiment {
 
   std::vector<double> run_once(int64_t rr) {
     reset(rr);
+    const std::vector<std::string> names = columns();
     AtomicOutputFile out;
     if (!output_.empty()) {
       const std::string file = output_ + "-" + std::to_string(rr) + identity_ + ".txt";
       ensure_parent_directory(file);
       out.open(file);
-      out.write(column_header(columns(), true) + "\n");
+      out.write(column_header(names, true) + "\n");
     }
     std::vector<double> curve;
     Progress progress;
@@ -141,7 +142,7 @@ class BatchLearningExperiment : public Experiment {
     progress.run = rr;
     progress.runs = runs_;
     progress.episodes = batches_;
-    progress.columns = columns();
+    progress.columns = names;
     for (int64_t bb = 0; (batches_ == 0 || bb < batches_) && !stop_requested(); ++bb) {
       for (int64_t ii = 0; ii < batch_size_; ++ii) {
         learn_random_transition();

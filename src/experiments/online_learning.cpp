@@ -117,12 +117,13 @@ class OnlineLearningExperiment : public Experiment {
 
   std::vector<double> run_once(int64_t rr) {
     reset(rr);
+    const std::vector<std::string> names = columns();
     AtomicOutputFile out;
     if (!output_.empty()) {
       const std::string file = output_ + "-" + std::to_string(rr) + identity_ + ".txt";
       ensure_parent_directory(file);
       out.open(file);
-      out.write(column_header(columns(), true) + "\n");
+      out.write(column_header(names, true) + "\n");
     }
     if (!load_file_.empty()) {
       std::string file = load_file_;
@@ -143,7 +144,7 @@ class OnlineLearningExperiment : public Experiment {
     progress.runs = runs_;
     progress.episodes = trials_;
     progress.steps_limit = steps_;
-    progress.columns = columns();
+    progress.columns = names;
     int64_t ss = 0;
     double ema[4] = {kNaN, kNaN, kNaN, kNaN};
     for (int64_t tt = 0; (trials_ == 0 || tt < trials_) && (steps_ == 0 || ss < steps_) && !stop_requested(); ++tt) {

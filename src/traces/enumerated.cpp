@@ -91,7 +91,7 @@ class EnumeratedTrace : public Trace {
 
     // Makes room for n more records.
     void reserve(size_t n) {
-      while ((size_ + n) * 4 > records_.size()) grow();
+      while ((size_ + n) * kLoad > records_.size()) grow();
     }
 
     // The record of `key`, or the empty record where it would be inserted (key kInvalid; fill
@@ -135,6 +135,8 @@ class EnumeratedTrace : public Trace {
     }
 
    private:
+    static constexpr size_t kLoad = 4;  // at most a quarter full, as SparseMap
+
     size_t home(int64_t key) const {
       return static_cast<size_t>((static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ULL) >> 40) & mask_;
     }
