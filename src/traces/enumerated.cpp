@@ -30,7 +30,7 @@ class EnumeratedTrace : public Trace {
       TraceEntry& e = ring_[s];
       e.weight *= decay;
       // An entry whose indices were all replaced already has nothing left to remove.
-      if (scan && weighted(e.projection) && live_[s] != 0) live_[s] = remove_shared(&e);
+      if (scan && weighted(e.projection) && e.valid != 0) e.valid = remove_shared(&e);
     }
     if (count_ == ring_.size()) grow();
     const size_t s = (head_ + count_) & (ring_.size() - 1);
@@ -42,21 +42,38 @@ class EnumeratedTrace : public Trace {
     duplicates_[s] = false;
     if (weighted(p)) ++weighted_;
     // replace_binary counts the valid indices on its way.
-    live_[s] = remove ? replace_binary(s) : valid_indices(p);
+    entry.valid = remove ? replace_binary(s) : valid_indices(p);
     ++count_;
     total_decay_ *= decay;
     while (total_decay_ < threshold_ && count_ > 1) {
-      total_decay_ /= at(0).decay;
+      const double head_decay = at(0).decay;
       drop_head();
+      // The head can have decay 0 (the entry added by a clearing add with decay 0); dividing
+      // by it would make the product NaN, and no entry would be dropped again.
+      total_decay_ = head_decay > 0 ? total_decay_ / head_decay : remaining_decay();
     }
   }
 
   void clear() override {
+    // Every owner record is the record of a valid index of a binary entry. When there are few
+    // records, sweeping the clusters of those indices is cheaper than resetting the whole table
+    // (with lambda = 0 the trace is cleared at every step, and holds one entry).
+    if (replacing_ && owners_.sparse()) {
+      for (size_t k = 0; k < count_; ++k) {
+        const TraceEntry& e = at(k);
+        const Projection& q = e.projection;
+        if (!q.binary() || e.valid == 0) continue;
+        for (int64_t idx : q.indices)
+          if (idx != Projection::kInvalid) owners_.sweep(idx);
+      }
+      owners_.forget_all();
+    } else {
+      owners_.clear();
+    }
     head_ = 0;
     count_ = 0;
     total_decay_ = 1.0;
     weighted_ = 0;
-    owners_.clear();
   }
 
   size_t size() const override { return count_; }
@@ -79,6 +96,19 @@ class EnumeratedTrace : public Trace {
       for (Record& r : records_) r.key = Projection::kInvalid;
       size_ = 0;
     }
+
+    // At most one record in 16 is in use.
+    bool sparse() const { return !records_.empty() && size_ * 16 <= records_.size(); }
+
+    // Empties the run of records from key's home to the next empty record. Once this has been
+    // done for the keys of all records, every record is empty (a record lies in the run that
+    // starts at its key's home, and an earlier sweep that emptied part of that run started
+    // inside it and so emptied the rest of it too); then call forget_all().
+    void sweep(int64_t key) {
+      for (size_t i = home(key); records_[i].key != Projection::kInvalid; i = (i + 1) & mask_)
+        records_[i].key = Projection::kInvalid;
+    }
+    void forget_all() { size_ = 0; }
 
     Record* find(int64_t key) {
       if (records_.empty()) return nullptr;
@@ -163,16 +193,13 @@ class EnumeratedTrace : public Trace {
   void grow() {
     const size_t size = std::max<size_t>(8, ring_.size() * 2);
     std::vector<TraceEntry> bigger(size);
-    std::vector<size_t> live(size, 0);
     std::vector<char> duplicates(size, 0);
     for (size_t k = 0; k < count_; ++k) {
       const size_t s = ring_.empty() ? 0 : (head_ + k) & (ring_.size() - 1);
       bigger[k] = std::move(ring_[s]);
-      live[k] = live_[s];
       duplicates[k] = duplicates_[s];
     }
     ring_.swap(bigger);
-    live_.swap(live);
     duplicates_.swap(duplicates);
     head_ = 0;
     // The slots moved: record the owners again.
@@ -226,21 +253,28 @@ class EnumeratedTrace : public Trace {
   void invalidate(size_t s, size_t pos, int64_t idx) {
     std::vector<int64_t>& old = ring_[s].projection.indices;
     old[pos] = Projection::kInvalid;
-    --live_[s];
+    --ring_[s].valid;
     if (!duplicates_[s]) return;
     for (int64_t& k : old) {
       if (k == idx) {
         k = Projection::kInvalid;
-        --live_[s];
+        --ring_[s].valid;
       }
     }
+  }
+
+  // Product of the decays of the entries in the queue.
+  double remaining_decay() {
+    double product = 1.0;
+    for (size_t k = 0; k < count_; ++k) product *= at(k).decay;
+    return product;
   }
 
   void drop_head() {
     const size_t s = head_;
     const Projection& q = ring_[s].projection;
     if (weighted(q)) --weighted_;
-    if (replacing_ && q.binary() && live_[s] != 0) {
+    if (replacing_ && q.binary() && ring_[s].valid != 0) {
       for (int64_t idx : q.indices) {
         if (idx == Projection::kInvalid) continue;
         OwnerTable::Record* r = owners_.find(idx);
@@ -318,7 +352,6 @@ class EnumeratedTrace : public Trace {
   bool replacing_;
   double threshold_;
   std::vector<TraceEntry> ring_;
-  std::vector<size_t> live_;       // per ring slot: valid indices left in the entry
   std::vector<char> duplicates_;   // per ring slot: the projection repeats an index
   size_t head_ = 0, count_ = 0;
   size_t weighted_ = 0;            // weighted index entries in the ring

@@ -375,7 +375,9 @@ TEST(LinearRepresentation, TraceUpdatesEqualUpdatingEachEntry) {
         for (int64_t k = 0; k < range; k += 3) ASSERT_EQ(value_at(ra, k), value_at(rb, k)) << "feature " << k << " step " << step;
       }
     }
-    if (memory == kDenseMemory) EXPECT_TRUE(rep(*a).params() == rep(*b).params());
+    if (memory == kDenseMemory) {
+      EXPECT_TRUE(rep(*a).params() == rep(*b).params());
+    }
     for (int64_t k = 0; k < std::min<int64_t>(memory, 12040); ++k) ASSERT_EQ(value_at(ra, k), value_at(rb, k)) << "feature " << k;
   }
 }

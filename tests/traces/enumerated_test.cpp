@@ -130,6 +130,55 @@ TEST(ReplacingTrace, RemovesSharedIndicesFromOlderEntries) {
   EXPECT_DOUBLE_EQ(eligibility[2], 0.25);
 }
 
+// Clearing (at every episode start, and at every add with lambda = 0) must also forget which
+// entry held an index: the next entries reuse the same ring slots, and a stale record would make
+// a later projection remove indices from the wrong entry.
+TEST(ReplacingTrace, ClearingForgetsWhichEntryHeldAnIndex) {
+  auto tree = trace("replacing");
+  auto* t = tree->get<Trace>("t");
+  for (int64_t round = 0; round < 40; ++round) {
+    const int64_t base = 1000 * round;
+    std::vector<int64_t> first, second;
+    for (int64_t k = 0; k < 50; ++k) {
+      first.push_back(base + k);
+      second.push_back(base + 50 + k);
+    }
+    t->add(binary(first), 0.5);
+    if (round % 2 == 0) {
+      t->clear();
+    } else {
+      t->add(binary({base + 100}), 0.0);  // below the threshold: clears, then holds one entry
+      t->add(binary({base + 101}), 0.5);  // which this add drops again
+      ASSERT_EQ(t->size(), 1u);
+      t->clear();
+    }
+    t->add(binary(second), 0.5);
+    t->add(binary(first), 0.5);  // shares nothing with `second`
+    ASSERT_EQ(t->size(), 2u);
+    EXPECT_EQ(t->entry(0).projection.indices, second) << "round " << round;
+    EXPECT_EQ(t->entry(1).projection.indices, first) << "round " << round;
+    t->clear();
+  }
+}
+
+// An add with decay 0 (which clears) followed by ordinary ones: the head that was added with
+// decay 0 is dropped, and the queue then keeps its usual length (dividing the product of the
+// decays by that 0 would make it NaN, and no entry would ever be dropped again).
+TEST(ReplacingTrace, DecayZeroThenOrdinaryDecaysKeepsTheQueueShort) {
+  for (const char* kind : {"replacing", "accumulating"}) {
+    auto tree = trace(kind), fresh_tree = trace(kind);
+    auto* t = tree->get<Trace>("t");
+    auto* fresh = fresh_tree->get<Trace>("t");
+    t->add(binary({1}), 0.0);
+    for (int k = 0; k < 100; ++k) {
+      t->add(binary({10 + k}), kGammaLambda);
+      fresh->add(binary({10 + k}), kGammaLambda);
+    }
+    EXPECT_EQ(t->size(), fresh->size()) << kind;
+    EXPECT_EQ(fresh->size(), std::string(kind) == "replacing" ? 9u : 19u) << kind;
+  }
+}
+
 TEST(AccumulatingTrace, KeepsSharedIndicesSoEligibilitiesAdd) {
   auto tree = trace("accumulating");
   auto* t = tree->get<Trace>("t");
@@ -199,8 +248,14 @@ struct ModelTrace {
     entries.push_back(fresh);
     total *= decay;
     while (total < threshold && entries.size() > 1) {
-      total /= entries.front().decay;
+      const double head_decay = entries.front().decay;
       entries.erase(entries.begin());
+      if (head_decay > 0) {
+        total /= head_decay;
+      } else {  // a head added with decay 0: the product of the remaining decays
+        total = 1.0;
+        for (const TraceEntry& e : entries) total *= e.decay;
+      }
     }
   }
 };

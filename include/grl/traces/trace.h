@@ -13,6 +13,10 @@ struct TraceEntry {
   Projection projection;
   double weight = 1.0;  // product of the decays of newer entries
   double decay = 1.0;   // decay this entry was added with
+  // Index projections: the number of valid indices (not Projection::kInvalid), kept by the
+  // trace. A trace only ever removes indices from an entry, and lowers `valid` when it does, so
+  // a representation can tell from it whether the entry changed (dense projections count 1).
+  size_t valid = 0;
 
   // Where a representation keeps the parameters of the projection's indices (one position per
   // index), filled and checked by the representation that updates through the trace; `owner`
