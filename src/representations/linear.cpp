@@ -93,10 +93,11 @@ class LinearRepresentation : public ParameterizedRepresentation {
       if (!std::isfinite(d)) non_finite(d);
       const size_t n = p.indices.size();
       if (e.cells_owner != this || e.cells_epoch != sparse_.epoch() || e.cells.size() != n) locate(e);
-      const int64_t* indices = p.indices.data();
-      const uint32_t* cells = e.cells.data();
-      for (size_t j = 0; j < n; ++j)
-        if (indices[j] != Projection::kInvalid) sparse_.value_at(cells[j]) += d;
+      // A replacing trace removes indices from older entries (a fifth of the positions an
+      // update visits, in sarsa_tc.yaml); the positions of the remaining ones are gathered
+      // again only when the trace removed some, and the update then needs no branch per index.
+      if (e.live_valid != e.valid) gather_live(e);
+      sparse_.add_at(e.live.data(), e.live_size, d);
     }
   }
 
@@ -242,6 +243,23 @@ class LinearRepresentation : public ParameterizedRepresentation {
     }
     e.cells_owner = this;
     e.cells_epoch = sparse_.epoch();
+    gather_live(e);
+  }
+
+  // The positions of the entry's valid indices, in order, without a branch per index.
+  static void gather_live(const TraceEntry& e) {
+    const size_t n = e.projection.indices.size();
+    if (e.live.size() < n) e.live.resize(n);
+    const int64_t* indices = e.projection.indices.data();
+    const uint32_t* cells = e.cells.data();
+    uint32_t* live = e.live.data();
+    size_t k = 0;
+    for (size_t j = 0; j < n; ++j) {
+      live[k] = cells[j];
+      k += static_cast<size_t>(indices[j] != Projection::kInvalid);
+    }
+    e.live_size = k;
+    e.live_valid = e.valid;
   }
 
   void update_output(const Projection& p, size_t o, double delta) {

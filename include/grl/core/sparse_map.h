@@ -127,6 +127,12 @@ class SparseMap {
     return i;
   }
   V& value_at(size_t position) { return slots_[position].value; }
+  // Adds `delta` at n positions from locate().
+  void add_at(const uint32_t* positions, size_t n, V delta) {
+    Slot* slots = slots_.data();
+#pragma GCC unroll 4
+    for (size_t j = 0; j < n; ++j) slots[positions[j]].value += delta;
+  }
 
   size_t size() const { return size_; }
   size_t capacity() const { return slots_.size(); }

@@ -23,7 +23,11 @@ struct TraceEntry {
   // and `epoch` say whose positions they are. Traces call forget_cells() whenever they store a
   // new projection in the entry (removing indices, i.e. setting them to kInvalid, keeps the
   // remaining positions valid).
+  // `live` holds the positions of the valid indices only (the first live_size elements), as
+  // they were when `valid` was live_valid.
   mutable std::vector<uint32_t> cells;
+  mutable std::vector<uint32_t> live;
+  mutable size_t live_size = 0, live_valid = 0;
   mutable const void* cells_owner = nullptr;
   mutable uint64_t cells_epoch = 0;
 
