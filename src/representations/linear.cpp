@@ -82,7 +82,8 @@ class LinearRepresentation : public ParameterizedRepresentation {
       Representation::update(trace, delta);
       return;
     }
-    for (size_t i = 0; i < trace.size(); ++i) {
+    const size_t count = trace.size();
+    for (size_t i = 0; i < count; ++i) {
       const TraceEntry& e = trace.entry(i);
       const Projection& p = e.projection;
       const double d = delta * e.weight;
