@@ -37,6 +37,10 @@ class SparseMap {
   template <class Make>
   V& insert_with(int64_t key, Make make, bool* created = nullptr) {
     size_t i = slot(key);
+    if (slots_[i].key == key) [[likely]] {
+      if (created) *created = false;
+      return slots_[i].value;
+    }
     while (true) {
       Slot& s = slots_[i];
       if (s.key == key) {
@@ -76,6 +80,10 @@ class SparseMap {
         continue;
       }
       size_t i = static_cast<size_t>((static_cast<uint64_t>(key) * kGolden) >> shift);
+      if (slots[i].key == key) [[likely]] {  // the table is at most a quarter full
+        total += slots[i].value;
+        continue;
+      }
       while (true) {
         const Slot& s = slots[i];
         if (s.key == key) {
@@ -115,6 +123,7 @@ class SparseMap {
   template <class Make>
   size_t locate(int64_t key, Make make) {
     size_t i = slot(key);
+    if (slots_[i].key == key) [[likely]] return i;
     while (true) {
       Slot& s = slots_[i];
       if (s.key == key) return i;
