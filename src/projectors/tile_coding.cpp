@@ -155,7 +155,7 @@ class TileCodingProjector : public Projector {
     if (cached) {
       CacheEntry& e = cache_[cache_next_];
       cache_next_ = (cache_next_ + 1) % cache_.size();
-      e.input = in;
+      std::copy(in.data(), in.data() + n, e.input.data());  // sized in configure()
       e.indices = out->indices;
       e.key = key;
       e.valid = true;
