@@ -122,10 +122,7 @@ void Core_TileCodingProjection(benchmark::State& state) {
 p: {type: projector/tile_coding, tilings: 16, memory: 8388608, resolution: [0.31415, 3.1415, 3], wrapping: [6.283, 0, 0]}
 )");
   auto* p = tree->get<Projector>("p");
-  std::vector<Vector> variants(3, Vector(1));
-  variants[0][0] = -3;
-  variants[1][0] = 0;
-  variants[2][0] = 3;
+  const std::vector<Vector> variants = {Vector::Constant(1, -3.0), Vector::Constant(1, 0.0), Vector::Constant(1, 3.0)};
   std::vector<Projection> out;
   Vector obs(2);
   double x = 0;

@@ -111,8 +111,8 @@ class TileCodingProjector : public Projector {
     for (size_t k = 0; k < variants.size(); ++k) {
       const Vector& v = variants[k];
       if (joined_.size() != n + v.size()) joined_.resize(n + v.size());
-      joined_.head(n) = in;
-      joined_.tail(v.size()) = v;
+      std::copy(in.data(), in.data() + n, joined_.data());
+      std::copy(v.data(), v.data() + v.size(), joined_.data() + n);
       if (shared) {
         project(joined_, &(*out)[k], false, static_cast<size_t>(n), &prefix_ready);
       } else {

@@ -1,6 +1,7 @@
 // Predictors learn value functions (or models) from transitions.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "grl/core/configurable.h"
@@ -49,8 +50,10 @@ class LoggedPredictor : public Predictor {
 // out = [a, b] without allocating when out already has the right size.
 inline void concatenate(const Vector& a, const Vector& b, Vector* out) {
   if (out->size() != a.size() + b.size()) out->resize(a.size() + b.size());
-  out->head(a.size()) = a;
-  out->tail(b.size()) = b;
+  // Plain copies: these vectors have a few elements, and Eigen's block assignments cost more
+  // than the copying itself.
+  std::copy(a.data(), a.data() + a.size(), out->data());
+  std::copy(b.data(), b.data() + b.size(), out->data() + a.size());
 }
 
 }  // namespace grl
