@@ -52,8 +52,7 @@ class SarsaPredictor : public LoggedPredictor {
       projector_->project(in_, &next_);
       target += power(gamma_, t.tau) * representation_->value(next_);
     }
-    const double delta = target - representation_->value(p_);
-    representation_->update(p_, alpha_ * delta);
+    const double delta = representation_->update_toward(p_, target, alpha_);
     if (trace_) {
       const double decay = power(gamma_ * lambda_, t.tau);
       representation_->update(*trace_, alpha_ * delta * decay);

@@ -5,6 +5,7 @@
 // the value U(init_min, init_max) drawn from hash(run key, k), so initial weights are random,
 // reproducible, and independent of the order in which features are first touched.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -100,6 +101,42 @@ class LinearRepresentation : public ParameterizedRepresentation {
       if (e.live_valid != e.valid) gather_live(e);
       sparse_.add_at(e.live.data(), e.live_size, d);
     }
+  }
+
+  // One pass over the parameters of a binary projection: their positions are found (absent
+  // ones inserted with their initial values, as the update would), summed in the order value()
+  // sums them, and moved. The positions are remembered, so that the trace entry of this
+  // projection (SARSA adds it to the trace next) needs no lookups at its first update.
+  double update_toward(const Projection& p, double target, double alpha) override {
+    if (limit_ || clamped_ || outputs_ != 1 || dense_mode_ || !p.binary() || p.indices.empty() ||
+        sparse_.capacity() > UINT32_MAX)
+      return Representation::update_toward(p, target, alpha);
+    const size_t n = p.indices.size();
+    for (int64_t i : p.indices) check_index(i);  // before any change
+    sparse_.reserve(n);
+    Located& rec = located_[located_next_];
+    located_next_ ^= 1;
+    rec.indices = p.indices;
+    rec.cells.resize(n);
+    const int64_t* indices = p.indices.data();
+    uint32_t* cells = rec.cells.data();
+    double sum = 0;
+    for (size_t j = 0; j < n; ++j) {
+      const int64_t k = indices[j];
+      if (k == Projection::kInvalid) {
+        cells[j] = 0;
+        continue;
+      }
+      cells[j] = static_cast<uint32_t>(sparse_.locate(k, [&] { return initial(static_cast<size_t>(k)); }));
+      sum += sparse_.value_at(cells[j]);
+    }
+    rec.epoch = sparse_.epoch();
+    const double delta = target - sum / static_cast<double>(n);
+    const double step = alpha * delta;
+    if (!std::isfinite(step)) non_finite(step);
+    for (size_t j = 0; j < n; ++j)
+      if (indices[j] != Projection::kInvalid) sparse_.value_at(cells[j]) += step;
+    return delta;
   }
 
   void update(const Projection& p, const Vector& delta) override {
@@ -233,6 +270,15 @@ class LinearRepresentation : public ParameterizedRepresentation {
   void locate(const TraceEntry& e) {
     const Projection& p = e.projection;
     const size_t n = p.indices.size();
+    for (const Located& rec : located_) {
+      if (rec.epoch == sparse_.epoch() && rec.indices == p.indices) {
+        e.cells = rec.cells;
+        e.cells_owner = this;
+        e.cells_epoch = rec.epoch;
+        gather_live(e);
+        return;
+      }
+    }
     for (int64_t i : p.indices) check_index(i);
     sparse_.reserve(n);
     e.cells.resize(n);
@@ -380,6 +426,15 @@ class LinearRepresentation : public ParameterizedRepresentation {
   uint64_t key_ = 0;
   std::vector<double> dense_;
   SparseMap<double> sparse_;
+  // The positions found by the last two update_toward() calls (epoch 0: none; tables start at
+  // epoch 1).
+  struct Located {
+    std::vector<int64_t> indices;
+    std::vector<uint32_t> cells;
+    uint64_t epoch = 0;
+  };
+  std::array<Located, 2> located_;
+  size_t located_next_ = 0;
 };
 
 GRL_REGISTER_TYPE(LinearRepresentation, "representation/parameterized/linear",

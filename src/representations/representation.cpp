@@ -20,6 +20,12 @@ void Representation::update(const Trace& trace, const Vector& delta) {
   }
 }
 
+double Representation::update_toward(const Projection& p, double target, double alpha) {
+  const double delta = target - value(p);
+  update(p, alpha * delta);
+  return delta;
+}
+
 void Representation::write(const Projection& p, const Vector& target, double alpha) {
   thread_local Vector current, delta;
   read(p, &current);

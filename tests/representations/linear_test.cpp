@@ -382,5 +382,57 @@ TEST(LinearRepresentation, TraceUpdatesEqualUpdatingEachEntry) {
   }
 }
 
+// update_toward (the TD step: delta = target - value, then update by alpha * delta) equals the
+// two calls bit for bit: the returned delta and every parameter. Its remembered parameter
+// positions serve the trace entry of the same projection at the next trace update; the
+// comparison goes through a trace for that, with repeats and removed indices in the
+// projections, a table that keeps growing, and a reset.
+TEST(LinearRepresentation, UpdateTowardEqualsValueThenUpdate) {
+  for (int64_t memory : {kSparseMemory, kDenseMemory}) {
+    auto a = linear_memory(memory, "", 5), b = linear_memory(memory, "", 5);
+    auto traces = testing::build("t: {type: trace/enumerated/replacing}\n");
+    Trace& trace = *traces->get<Trace>("t");
+    Representation& ra = rep(*a);
+    Representation& rb = rep(*b);
+    Rng rng(12);
+    for (int step = 0; step < 3000; ++step) {
+      const int64_t range = std::min<int64_t>(memory, 40 + step * 4);
+      Projection p;
+      p.set_index(16);
+      for (int64_t& k : p.indices) k = static_cast<int64_t>(rng.integer(static_cast<uint64_t>(range)));
+      if (step % 7 == 3) p.indices[5] = Projection::kInvalid;
+      const double target = rng.uniform(-2, 2), alpha = rng.uniform(0, 1);
+      const double da = ra.update_toward(p, target, alpha);
+      const double db = target - rb.value(p);
+      rb.update(p, alpha * db);
+      ASSERT_EQ(da, db) << "step " << step;
+      const double decay = step % 100 == 99 ? 0.0 : 0.6305;
+      ra.update(trace, alpha * da * decay);
+      for (size_t i = 0; i < trace.size(); ++i)
+        rb.update(trace.entry(i).projection, alpha * db * decay * trace.entry(i).weight);
+      trace.add(p, decay);
+      if (step == 1500) {
+        ra.reset(0);
+        rb.reset(0);
+      }
+      if (step % 250 == 0) {
+        for (int64_t k = 0; k < range; k += 3) ASSERT_EQ(value_at(ra, k), value_at(rb, k)) << "feature " << k << " step " << step;
+      }
+    }
+    for (int64_t k = 0; k < std::min<int64_t>(memory, 12040); ++k) ASSERT_EQ(value_at(ra, k), value_at(rb, k)) << "feature " << k;
+  }
+}
+
+// A bad index or a non-finite step changes nothing, as for update().
+TEST(LinearRepresentation, UpdateTowardChecksBeforeChanging) {
+  auto tree = linear_memory(kSparseMemory);
+  Representation& r = rep(*tree);
+  const double before = value_at(r, 3);
+  EXPECT_THROW(r.update_toward(binary({3, kSparseMemory}), 1.0, 0.5), ConfigError);
+  EXPECT_EQ(value_at(r, 3), before);
+  EXPECT_THROW(r.update_toward(binary({3, 4}), kInf, 0.5), NumericError);
+  EXPECT_EQ(value_at(r, 3), before);
+}
+
 }  // namespace
 }  // namespace grl

@@ -28,6 +28,10 @@ class Representation : public Configurable {
   virtual void update(const Trace& trace, const Vector& delta);
   // Supervised write: moves the prediction alpha of the way to target.
   virtual void write(const Projection& p, const Vector& target, double alpha = 1.0);
+  // The temporal-difference step on output 0: returns delta = target - value(p) and moves the
+  // prediction at p by alpha * delta, i.e. update(p, alpha * delta). Representations may do
+  // both in one pass over the parameters; the result is the same.
+  virtual double update_toward(const Projection& p, double target, double alpha);
   // End of a batch of writes (batch learners train here).
   virtual void finalize() {}
 };
