@@ -13,7 +13,7 @@ namespace grl {
 namespace {
 
 std::unique_ptr<ConfigTree> build(const std::string& yaml) {
-  auto tree = std::make_unique<ConfigTree>(ConfigTree::Options{false, 0, true});
+  auto tree = std::make_unique<ConfigTree>(ConfigTree::Options{false, 0, true, {}});
   tree->load_string(yaml, "bench.yaml");
   tree->instantiate();
   return tree;

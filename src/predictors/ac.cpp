@@ -117,9 +117,7 @@ class StateCritic {
       projector_->project(t.obs, &next_);
       target += td::power(gamma, t.tau) * representation_->value(next_);
     }
-    const double delta = target - representation_->value(p_);
-    td::trace_step(*representation_, trace_, p_, alpha * delta, td::power(gamma * lambda, t.tau));
-    return delta;
+    return td::td_step(*representation_, trace_, p_, target, alpha, td::power(gamma * lambda, t.tau));
   }
 
   void clear() {
@@ -413,9 +411,8 @@ class QvAcPredictor : public LoggedPredictor {
       v_projector_->project(t.obs, &vnext_);
       target += td::power(gamma_, t.tau) * v_representation_->value(vnext_);
     }
-    const double delta = target - v_representation_->value(vp_);
     const double decay = td::power(gamma_ * lambda_, t.tau);
-    td::trace_step(*v_representation_, v_trace_, vp_, beta_v_ * delta, decay);
+    const double delta = td::td_step(*v_representation_, v_trace_, vp_, target, beta_v_, decay);
 
     concatenate(t.prev_obs, t.prev_action, &in_);
     q_projector_->project(in_, &pa_);

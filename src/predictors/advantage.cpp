@@ -58,9 +58,7 @@ class AdvantagePredictor : public LoggedPredictor {
     double backup = t.reward;
     if (!t.terminal) backup += td::power(gamma_, t.tau) * max_value(t.obs);
     const double target = v + (backup - v) / kappa_;
-    const double delta = target - representation_->value(p_);
-    td::trace_step(*representation_, trace_, p_, alpha_ * delta,
-                   td::power(gamma_ * lambda_, t.tau));
+    td::td_step(*representation_, trace_, p_, target, alpha_, td::power(gamma_ * lambda_, t.tau));
   }
 
   void finalize() override {

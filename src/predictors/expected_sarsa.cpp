@@ -56,9 +56,7 @@ class ExpectedSarsaPredictor : public LoggedPredictor {
       policy_->distribution(next_, &distribution_);
       target += td::power(gamma_, t.tau) * values_.dot(distribution_);
     }
-    const double delta = target - representation_->value(p_);
-    td::trace_step(*representation_, trace_, p_, alpha_ * delta,
-                   td::power(gamma_ * lambda_, t.tau));
+    td::td_step(*representation_, trace_, p_, target, alpha_, td::power(gamma_ * lambda_, t.tau));
   }
 
   void finalize() override {

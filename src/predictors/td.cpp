@@ -51,10 +51,7 @@ class TdPredictor : public LoggedPredictor {
       projector_->project(t.obs, &next_);
       target += td::power(gamma_, t.tau) * representation_->value(next_);
     }
-    const double delta = target - representation_->value(p_);
-    td::trace_step(*representation_, trace_, p_, alpha_ * delta,
-                   td::power(gamma_ * lambda_, t.tau));
-    return delta;
+    return td::td_step(*representation_, trace_, p_, target, alpha_, td::power(gamma_ * lambda_, t.tau));
   }
 
   void finalize() override {

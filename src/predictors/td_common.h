@@ -26,6 +26,19 @@ inline void trace_step(Representation& representation, Trace* trace, const Proje
   trace->add(p, decay);
 }
 
+// The usual TD step: delta = target - value(p), then trace_step with step alpha * delta. The
+// representation reads and moves p's parameters in one pass (Representation::update_toward).
+// Returns delta.
+inline double td_step(Representation& representation, Trace* trace, const Projection& p, double target,
+                      double alpha, double decay) {
+  const double delta = representation.update_toward(p, target, alpha);
+  const double step = alpha * delta;
+  if (trace == nullptr) return delta;
+  if (trace->size() > 0 && step != 0 && decay != 0) representation.update(*trace, step * decay);
+  trace->add(p, decay);
+  return delta;
+}
+
 // Same for a vector-valued step (actor representations with several outputs).
 inline void trace_step(Representation& representation, Trace* trace, const Projection& p,
                        const Vector& step, double decay, Vector* scratch) {

@@ -24,7 +24,7 @@ class ApproxFit : public ::testing::TestWithParam<Fit> {};
 TEST_P(ApproxFit, ReachesTheStatedError) {
   const Fit fit = GetParam();
   const std::string csv = testing::temp_dir(std::string("approx_") + fit.config) + "/test.csv";
-  ConfigTree tree(ConfigTree::Options{false, 0, true});
+  ConfigTree tree(ConfigTree::Options{false, 0, true, {}});
   tree.load_file(testing::source_path(std::string("cfg/approx/") + fit.config + ".yaml"));
   tree.override_value("experiment/file", csv);
   tree.instantiate();
