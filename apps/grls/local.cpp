@@ -169,8 +169,12 @@ int run_slurm(const Sweep& sweep, const std::vector<const Run*>& todo,
   const std::string script = slurm_script(sweep, options, task_file, tasks, dir);
   std::string command = "sbatch --parsable";
   if (options.wait) command += " --wait";
-  for (const auto& a : options.sbatch) command += " " + shell_quote(a);
-  command += " " + shell_quote(script_file);
+  for (const auto& a : options.sbatch) {
+    command += ' ';
+    command += shell_quote(a);
+  }
+  command += ' ';
+  command += shell_quote(script_file);
   if (options.dry_run) {
     std::cout << "# " << script_file << "\n"
               << script << "\n# " << task_file << " (" << tasks << " lines; the first ones)\n";

@@ -239,7 +239,10 @@ bool execute(const Sweep& sweep, const Run& run, const RunOptions& options) {
   for (const auto& b : sweep.base) args.push_back(b);
   for (const auto& [path, value] : sweep.overrides(run)) args.push_back(path + "=" + value);
   std::string command;
-  for (const auto& a : args) command += (command.empty() ? "" : " ") + shell_quote(a);
+  for (const auto& a : args) {
+    if (!command.empty()) command += ' ';
+    command += shell_quote(a);
+  }
   write_file_atomically(run.dir + "/command.txt", command + "\n");
 
   const auto start = std::chrono::steady_clock::now();

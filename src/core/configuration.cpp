@@ -54,7 +54,10 @@ std::string value_to_string(const Value& v) {
     std::string operator()(const ObjectList& l) const {
       std::vector<std::string> parts;
       for (Configurable* c : l) parts.push_back(c ? c->path() : "none");
-      return "[" + text::join(parts, ", ") + "]";
+      std::string out = "[";  // appended, not `"[" + ...`: GCC 12 warns falsely on that
+      out += text::join(parts, ", ");
+      out += ']';
+      return out;
     }
   };
   return std::visit(Visitor{}, v);

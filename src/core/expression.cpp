@@ -132,7 +132,7 @@ class Parser {
       Numeric b = multiplicative();
       if (op == Tok::kPlus && !a.scalar && !b.scalar && a.v.size() != b.v.size()) {
         // Older files concatenate vectors with '+' (config facts, difference 8).
-        warnings_->push_back(
+        warnings_->emplace_back(
             "'+' between vectors of different lengths concatenates them; write '++' instead");
         Vector r(a.v.size() + b.v.size());
         r << a.v, b.v;

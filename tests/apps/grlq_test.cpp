@@ -68,12 +68,15 @@ TEST(Grlq, ListsEveryTypeWithItsDescription) {
     ASSERT_NE(t, nullptr) << lines[i];
     EXPECT_EQ(t->name, names[i]) << "aliases are not listed: " << lines[i];
     EXPECT_TRUE(contains(lines[i], t->description)) << lines[i];
-    if (i > 0) EXPECT_LT(names[i - 1], names[i]) << "not in name order";
+    if (i > 0) {
+      EXPECT_LT(names[i - 1], names[i]) << "not in name order";
+    }
   }
   // Every registered type is listed, except the test-only ones of this test binary.
   for (const TypeInfo* t : Registry::instance().types()) {
-    if (std::find(names.begin(), names.end(), t->name) == names.end())
+    if (std::find(names.begin(), names.end(), t->name) == names.end()) {
       EXPECT_TRUE(contains(t->name, "test")) << t->name << " is registered but not listed";
+    }
   }
   for (const char* core : {"experiment/online_learning", "predictor/sarsa", "projector/tile_coding",
                            "mapping/policy/value/q", "task/pendulum/swingup"})
