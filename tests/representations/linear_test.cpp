@@ -344,42 +344,74 @@ TEST(LinearRepresentation, AHugeMemoryDoesNotAllocateItsParameters) {
   EXPECT_NEAR(sum / 5000, 0.5, 5 * 0.072 / std::sqrt(5000.0));
 }
 
+// The features of step `step` of the comparisons below: their range widens over time, so the
+// sparse table keeps growing.
+int64_t feature_range(int step, int64_t memory) { return std::min<int64_t>(memory, 40 + step * 4); }
+
+// 16 indices below `range`, with repeats, and one removed index every seventh step.
+Projection random_projection(Rng* rng, int64_t range, int step) {
+  Projection p;
+  p.set_index(16);
+  for (int64_t& k : p.indices) k = static_cast<int64_t>(rng->integer(static_cast<uint64_t>(range)));
+  if (step % 7 == 3) p.indices[5] = Projection::kInvalid;
+  return p;
+}
+
+// Two linear representations with the same initial weights, and a replacing trace.
+struct Twins {
+  explicit Twins(int64_t memory)
+      : a(linear_memory(memory, "", 5)),
+        b(linear_memory(memory, "", 5)),
+        traces(testing::build("t: {type: trace/enumerated/replacing}\n")),
+        ra(rep(*a)),
+        rb(rep(*b)),
+        trace(*traces->get<Trace>("t")) {}
+  std::unique_ptr<ConfigTree> a, b, traces;
+  Representation &ra, &rb;
+  Trace& trace;
+};
+
+// Runs 3000 steps on twins with sparse and with dense memory: step(twins, p, step, rng) moves
+// both by the same amount in two different ways (p: the step's random projection). All features
+// must stay equal bit for bit: compared every 250 steps (both are reset at step 1500) and at the
+// end.
+template <class Step>
+void expect_twins_agree(uint64_t seed, Step step) {
+  for (int64_t memory : {kSparseMemory, kDenseMemory}) {
+    Twins twins(memory);
+    Rng rng(seed);
+    for (int k = 0; k < 3000; ++k) {
+      const int64_t range = feature_range(k, memory);
+      step(twins, random_projection(&rng, range, k), k, rng);
+      if (k == 1500) {
+        twins.ra.reset(0);
+        twins.rb.reset(0);
+      }
+      if (k % 250 == 0) {
+        for (int64_t f = 0; f < range; f += 3)
+          ASSERT_EQ(value_at(twins.ra, f), value_at(twins.rb, f)) << "feature " << f << " step " << k;
+      }
+    }
+    if (memory == kDenseMemory) {
+      EXPECT_TRUE(rep(*twins.a).params() == rep(*twins.b).params());
+    }
+    for (int64_t f = 0; f < std::min<int64_t>(memory, 12040); ++f)
+      ASSERT_EQ(value_at(twins.ra, f), value_at(twins.rb, f)) << "feature " << f;
+  }
+}
+
 // Updating through a trace equals updating each entry with delta * weight, bit for bit, also when
 // the sparse table grows between updates (the representation keeps in each entry where its
 // parameters are), when entries lose indices to newer ones, when the trace reuses its slots, and
 // after a reset.
 TEST(LinearRepresentation, TraceUpdatesEqualUpdatingEachEntry) {
-  for (int64_t memory : {kSparseMemory, kDenseMemory}) {
-    auto a = linear_memory(memory, "", 5), b = linear_memory(memory, "", 5);
-    auto traces = testing::build("t: {type: trace/enumerated/replacing}\n");
-    Trace& trace = *traces->get<Trace>("t");
-    Representation& ra = rep(*a);
-    Representation& rb = rep(*b);
-    Rng rng(11);
-    // The feature range widens over time, so the sparse table keeps growing.
-    for (int step = 0; step < 3000; ++step) {
-      const int64_t range = std::min<int64_t>(memory, 40 + step * 4);
-      Projection p;
-      p.set_index(16);
-      for (int64_t& k : p.indices) k = static_cast<int64_t>(rng.integer(static_cast<uint64_t>(range)));
-      if (step % 7 == 3) p.indices[5] = Projection::kInvalid;
-      const double delta = rng.uniform(-1, 1);
-      ra.update(trace, delta);
-      for (size_t i = 0; i < trace.size(); ++i) rb.update(trace.entry(i).projection, delta * trace.entry(i).weight);
-      trace.add(p, step % 100 == 99 ? 0.0 : 0.6305);
-      if (step == 1500) {
-        ra.reset(0);
-        rb.reset(0);
-      }
-      if (step % 250 == 0) {
-        for (int64_t k = 0; k < range; k += 3) ASSERT_EQ(value_at(ra, k), value_at(rb, k)) << "feature " << k << " step " << step;
-      }
-    }
-    if (memory == kDenseMemory) {
-      EXPECT_TRUE(rep(*a).params() == rep(*b).params());
-    }
-    for (int64_t k = 0; k < std::min<int64_t>(memory, 12040); ++k) ASSERT_EQ(value_at(ra, k), value_at(rb, k)) << "feature " << k;
-  }
+  expect_twins_agree(11, [](Twins& t, const Projection& p, int step, Rng& rng) {
+    const double delta = rng.uniform(-1, 1);
+    t.ra.update(t.trace, delta);
+    for (size_t i = 0; i < t.trace.size(); ++i)
+      t.rb.update(t.trace.entry(i).projection, delta * t.trace.entry(i).weight);
+    t.trace.add(p, step % 100 == 99 ? 0.0 : 0.6305);
+  });
 }
 
 // update_toward (the TD step: delta = target - value, then update by alpha * delta) equals the
@@ -388,39 +420,18 @@ TEST(LinearRepresentation, TraceUpdatesEqualUpdatingEachEntry) {
 // comparison goes through a trace for that, with repeats and removed indices in the
 // projections, a table that keeps growing, and a reset.
 TEST(LinearRepresentation, UpdateTowardEqualsValueThenUpdate) {
-  for (int64_t memory : {kSparseMemory, kDenseMemory}) {
-    auto a = linear_memory(memory, "", 5), b = linear_memory(memory, "", 5);
-    auto traces = testing::build("t: {type: trace/enumerated/replacing}\n");
-    Trace& trace = *traces->get<Trace>("t");
-    Representation& ra = rep(*a);
-    Representation& rb = rep(*b);
-    Rng rng(12);
-    for (int step = 0; step < 3000; ++step) {
-      const int64_t range = std::min<int64_t>(memory, 40 + step * 4);
-      Projection p;
-      p.set_index(16);
-      for (int64_t& k : p.indices) k = static_cast<int64_t>(rng.integer(static_cast<uint64_t>(range)));
-      if (step % 7 == 3) p.indices[5] = Projection::kInvalid;
-      const double target = rng.uniform(-2, 2), alpha = rng.uniform(0, 1);
-      const double da = ra.update_toward(p, target, alpha);
-      const double db = target - rb.value(p);
-      rb.update(p, alpha * db);
-      ASSERT_EQ(da, db) << "step " << step;
-      const double decay = step % 100 == 99 ? 0.0 : 0.6305;
-      ra.update(trace, alpha * da * decay);
-      for (size_t i = 0; i < trace.size(); ++i)
-        rb.update(trace.entry(i).projection, alpha * db * decay * trace.entry(i).weight);
-      trace.add(p, decay);
-      if (step == 1500) {
-        ra.reset(0);
-        rb.reset(0);
-      }
-      if (step % 250 == 0) {
-        for (int64_t k = 0; k < range; k += 3) ASSERT_EQ(value_at(ra, k), value_at(rb, k)) << "feature " << k << " step " << step;
-      }
-    }
-    for (int64_t k = 0; k < std::min<int64_t>(memory, 12040); ++k) ASSERT_EQ(value_at(ra, k), value_at(rb, k)) << "feature " << k;
-  }
+  expect_twins_agree(12, [](Twins& t, const Projection& p, int step, Rng& rng) {
+    const double target = rng.uniform(-2, 2), alpha = rng.uniform(0, 1);
+    const double da = t.ra.update_toward(p, target, alpha);
+    const double db = target - t.rb.value(p);
+    t.rb.update(p, alpha * db);
+    ASSERT_EQ(da, db) << "step " << step;
+    const double decay = step % 100 == 99 ? 0.0 : 0.6305;
+    t.ra.update(t.trace, alpha * da * decay);
+    for (size_t i = 0; i < t.trace.size(); ++i)
+      t.rb.update(t.trace.entry(i).projection, alpha * db * decay * t.trace.entry(i).weight);
+    t.trace.add(p, decay);
+  });
 }
 
 // A bad index or a non-finite step changes nothing, as for update().
