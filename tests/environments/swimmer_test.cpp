@@ -159,7 +159,7 @@ TEST(SwimmerReaching, InvertGivesTheStateRotatedAboutTheTarget) {
   task->evaluate(s, u, next_s, &r1);
   task->evaluate(inv, u, next_inv, &r2);
   EXPECT_NEAR(r1, r2, 1e-9);
-  EXPECT_FALSE(task->invert(Observation{constant({1, 2})}, &inv, 0));
+  EXPECT_FALSE(task->invert(Observation{constant({1, 2}), Vector(), false}, &inv, 0));
 }
 
 }  // namespace

@@ -67,7 +67,9 @@ TEST_P(PendulumNoisyLearning, LearnsTheSwingUpUnderNoiseAndLogsTheTestTransition
       episode_return += r[7];
     }
     // The test episode's return is the sum of its logged rewards (printed with 6 decimals).
-    if (i % 101 == 100) EXPECT_NEAR(episode_return, curve[static_cast<Eigen::Index>(i / 101)], 1e-3);
+    if (i % 101 == 100) {
+      EXPECT_NEAR(episode_return, curve[static_cast<Eigen::Index>(i / 101)], 1e-3);
+    }
   }
 }
 
