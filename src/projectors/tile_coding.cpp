@@ -296,11 +296,11 @@ class TileCodingProjector : public Projector {
   // scalar kernel's. The residues (q - j(1 + 2i)) mod T come from a table of j(1 + 2i) mod T.
   // GRL_NO_SIMD=1 in the environment turns the vector path off (tests compare the two).
   void configure_simd() {
-    const size_t n = static_cast<size_t>(scale_.size());
     const size_t t = static_cast<size_t>(tilings_);
     lanes_ = (t + 7) / 8 * 8;
     simd_ = false;
 #if GRL_TILE_CODING_SIMD
+    const size_t n = static_cast<size_t>(scale_.size());
     const char* off = std::getenv("GRL_NO_SIMD");
     bool ok = __builtin_cpu_supports("avx2") && !(off != nullptr && off[0] != '\0' && off[0] != '0');
     ok = ok && safe_ == 0 && power_of_two_ && !small_wrap_;
@@ -495,8 +495,10 @@ class TileCodingProjector : public Projector {
   bool simd_ = false;
   size_t lanes_ = 16;
   std::vector<uint32_t> offsets_, finals_;
+#if GRL_TILE_CODING_SIMD
   uint32_t index_mask_ = 0;
   static constexpr size_t kMaxLanes = 4096;  // the largest number of tilings (a multiple of 8)
+#endif
   mutable SparseMap<int64_t> claims_;
   struct CacheEntry {
     Vector input;

@@ -28,7 +28,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
   static void request(const std::string& role, ConfigurationRequest* config) {
     config->push_back(CRP::Vec("init_min", "Lower initial value limit", Vector::Zero(1)));
     config->push_back(CRP::Vec("init_max", "Upper initial value limit", Vector::Ones(1)));
-    config->push_back(CRP::Int("memory", "int.memory", "Feature vector size", 8388608).range(1, INT64_MAX).system());
+    config->push_back(CRP::Int("memory", "int.memory", "Feature vector size", 8388608).range(1, static_cast<double>(INT64_MAX)).system());
     config->push_back(CRP::Int("outputs", "Number of outputs", 1).range(1, 100000));
     config->push_back(CRP::Vec("output_min", "Lower output limit", Vector()));
     config->push_back(CRP::Vec("output_max", "Upper output limit", Vector()));
