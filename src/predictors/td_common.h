@@ -15,15 +15,22 @@ namespace grl::td {
 // base^tau without calling pow for the usual tau = 1.
 inline double power(double base, double tau) { return tau == 1 ? base : std::pow(base, tau); }
 
+// The trace part of an eligibility-trace step: every entry already in the trace moves by
+// step * decay * weight(entry), then p joins the trace with `decay`.
+inline void trace_tail(Representation& representation, Trace* trace, const Projection& p, double step,
+                       double decay) {
+  if (trace == nullptr) return;
+  if (trace->size() > 0 && step != 0 && decay != 0) representation.update(*trace, step * decay);
+  trace->add(p, decay);
+}
+
 // One eligibility-trace step (facts B.3): the prediction at p moves by `step` (= alpha delta),
 // every entry already in the trace by step * decay * weight(entry), and p then joins the trace
 // with `decay` (= (gamma lambda)^tau). Without a trace only the direct update happens.
 inline void trace_step(Representation& representation, Trace* trace, const Projection& p,
                        double step, double decay) {
   representation.update(p, step);
-  if (trace == nullptr) return;
-  if (trace->size() > 0 && step != 0 && decay != 0) representation.update(*trace, step * decay);
-  trace->add(p, decay);
+  trace_tail(representation, trace, p, step, decay);
 }
 
 // The usual TD step: delta = target - value(p), then trace_step with step alpha * delta. The
@@ -32,10 +39,7 @@ inline void trace_step(Representation& representation, Trace* trace, const Proje
 inline double td_step(Representation& representation, Trace* trace, const Projection& p, double target,
                       double alpha, double decay) {
   const double delta = representation.update_toward(p, target, alpha);
-  const double step = alpha * delta;
-  if (trace == nullptr) return delta;
-  if (trace->size() > 0 && step != 0 && decay != 0) representation.update(*trace, step * decay);
-  trace->add(p, decay);
+  trace_tail(representation, trace, p, alpha * delta, decay);
   return delta;
 }
 

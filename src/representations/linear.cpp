@@ -112,25 +112,13 @@ class LinearRepresentation : public ParameterizedRepresentation {
         sparse_.capacity() > UINT32_MAX)
       return Representation::update_toward(p, target, alpha);
     const size_t n = p.indices.size();
-    for (int64_t i : p.indices) check_index(i);  // before any change
-    sparse_.reserve(n);
     Located& rec = located_[located_next_];
     located_next_ ^= 1;
     rec.indices = p.indices;
-    rec.cells.resize(n);
-    const int64_t* indices = p.indices.data();
-    uint32_t* cells = rec.cells.data();
-    double sum = 0;
-    for (size_t j = 0; j < n; ++j) {
-      const int64_t k = indices[j];
-      if (k == Projection::kInvalid) {
-        cells[j] = 0;
-        continue;
-      }
-      cells[j] = static_cast<uint32_t>(sparse_.locate(k, [&] { return initial(static_cast<size_t>(k)); }));
-      sum += sparse_.value_at(cells[j]);
-    }
+    const double sum = find_cells(p, &rec.cells);  // checks the indices before any change
     rec.epoch = sparse_.epoch();
+    const int64_t* indices = p.indices.data();
+    const uint32_t* cells = rec.cells.data();
     const double delta = target - sum / static_cast<double>(n);
     const double step = alpha * delta;
     if (!std::isfinite(step)) non_finite(step);
@@ -265,11 +253,34 @@ class LinearRepresentation : public ParameterizedRepresentation {
                                    "); the learning diverged");
   }
 
-  // Fills the entry's cells with the table positions of its valid indices (inserting initial
-  // values for new ones, as an update would).
+  // The table positions of p's indices, one per index (0 for removed ones), inserting initial
+  // values for new ones as an update would; a bad index throws before anything changes.
+  // Returns the sum of the values at the valid indices, in index order (as value() sums them).
+  // Inlined: it is update_toward()'s hot loop.
+  [[gnu::always_inline]] double find_cells(const Projection& p, std::vector<uint32_t>* cells) {
+    const size_t n = p.indices.size();
+    for (int64_t i : p.indices) check_index(i);
+    sparse_.reserve(n);
+    cells->resize(n);
+    const int64_t* indices = p.indices.data();
+    uint32_t* out = cells->data();
+    double sum = 0;
+    for (size_t j = 0; j < n; ++j) {
+      const int64_t k = indices[j];
+      if (k == Projection::kInvalid) {
+        out[j] = 0;
+        continue;
+      }
+      out[j] = static_cast<uint32_t>(sparse_.locate(k, [&] { return initial(static_cast<size_t>(k)); }));
+      sum += sparse_.value_at(out[j]);
+    }
+    return sum;
+  }
+
+  // Fills the entry's cells with the table positions of its indices: those update_toward()
+  // found for the same projection if the table has not been rebuilt since, found anew otherwise.
   void locate(const TraceEntry& e) {
     const Projection& p = e.projection;
-    const size_t n = p.indices.size();
     for (const Located& rec : located_) {
       if (rec.epoch == sparse_.epoch() && rec.indices == p.indices) {
         e.cells = rec.cells;
@@ -279,15 +290,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
         return;
       }
     }
-    for (int64_t i : p.indices) check_index(i);
-    sparse_.reserve(n);
-    e.cells.resize(n);
-    for (size_t j = 0; j < n; ++j) {
-      const int64_t k = p.indices[j];
-      e.cells[j] = k == Projection::kInvalid
-                       ? 0
-                       : static_cast<uint32_t>(sparse_.locate(k, [&] { return initial(static_cast<size_t>(k)); }));
-    }
+    find_cells(p, &e.cells);
     e.cells_owner = this;
     e.cells_epoch = sparse_.epoch();
     gather_live(e);
