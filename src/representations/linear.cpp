@@ -83,24 +83,9 @@ class LinearRepresentation : public ParameterizedRepresentation {
       Representation::update(trace, delta);
       return;
     }
-    const size_t count = trace.size();
-    for (size_t i = 0; i < count; ++i) {
-      const TraceEntry& e = trace.entry(i);
-      const Projection& p = e.projection;
-      const double d = delta * e.weight;
-      if (!p.binary()) {
-        update_output(p, 0, d);
-        continue;
-      }
-      if (!std::isfinite(d)) non_finite(d);
-      const size_t n = p.indices.size();
-      if (e.cells_owner != this || e.cells_epoch != sparse_.epoch() || e.cells.size() != n) locate(e);
-      // A replacing trace removes indices from older entries (a fifth of the positions an
-      // update visits, in sarsa_tc.yaml); the positions of the remaining ones are gathered
-      // again only when the trace removed some, and the update then needs no branch per index.
-      if (e.live_valid != e.valid) gather_live(e);
-      sparse_.add_at(e.live.data(), e.live_size, d);
-    }
+    const Trace::Runs runs = trace.runs();
+    update_entries(runs.first, runs.first_size, delta);
+    update_entries(runs.second, runs.second_size, delta);
   }
 
   // One pass over the parameters of a binary projection: their positions are found (absent
@@ -275,6 +260,27 @@ class LinearRepresentation : public ParameterizedRepresentation {
       sum += sparse_.value_at(out[j]);
     }
     return sum;
+  }
+
+  // update(trace, delta) for a run of n entries.
+  void update_entries(const TraceEntry* entries, size_t n, double delta) {
+    for (size_t i = 0; i < n; ++i) {
+      const TraceEntry& e = entries[i];
+      const Projection& p = e.projection;
+      const double d = delta * e.weight;
+      if (!p.binary()) {
+        update_output(p, 0, d);
+        continue;
+      }
+      if (!std::isfinite(d)) non_finite(d);
+      if (e.cells_owner != this || e.cells_epoch != sparse_.epoch() || e.cells.size() != p.indices.size())
+        locate(e);
+      // A replacing trace removes indices from older entries (a fifth of the positions an
+      // update visits, in sarsa_tc.yaml); the positions of the remaining ones are gathered
+      // again only when the trace removed some, and the update then needs no branch per index.
+      if (e.live_valid != e.valid) gather_live(e);
+      sparse_.add_at(e.live.data(), e.live_size, d);
+    }
   }
 
   // Fills the entry's cells with the table positions of its indices: those update_toward()

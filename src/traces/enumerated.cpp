@@ -79,6 +79,17 @@ class EnumeratedTrace : public Trace {
   size_t size() const override { return count_; }
   const TraceEntry& entry(size_t i) const override { return ring_[(head_ + i) & (ring_.size() - 1)]; }
 
+  Runs runs() const override {
+    Runs r;
+    if (count_ == 0) return r;
+    const size_t tail = std::min(count_, ring_.size() - head_);
+    r.first = ring_.data() + head_;
+    r.first_size = tail;
+    r.second = ring_.data();
+    r.second_size = count_ - tail;
+    return r;
+  }
+
  private:
   // Replacing traces keep, for every valid index of a binary entry, where it is (ring slot and
   // position), so that a new projection finds the older occurrences of its indices with one

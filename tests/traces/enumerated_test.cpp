@@ -208,6 +208,35 @@ TEST(EnumeratedTrace, ManyEntriesGrowTheQueueWithoutLosingOrder) {
   EXPECT_EQ(t->size(), 0u);
 }
 
+// runs() yields the entries of entry(i), in the same order, as at most two contiguous runs: while
+// the ring wraps around, after it grows, and after a clear.
+TEST(EnumeratedTrace, RunsAreTheEntriesInOrder) {
+  for (const char* kind : {"replacing", "accumulating"}) {
+    SCOPED_TRACE(kind);
+    auto tree = trace(kind);
+    auto* t = tree->get<Trace>("t");
+    bool wrapped = false;
+    for (int k = 0; k < 200; ++k) {
+      // Decays 0.6305 keep 9 entries in a ring of 16; every 50 adds a run of decay 0.97 grows
+      // the queue (and the ring), and add 120 clears it.
+      const double decay = k == 120 ? 0.0 : (k % 50 < 25 ? kGammaLambda : 0.97);
+      t->add(binary({k, 1000 + k}), decay);
+      const Trace::Runs r = t->runs();
+      ASSERT_EQ(r.first_size + r.second_size, t->size()) << "after " << k + 1 << " adds";
+      ASSERT_EQ(r.first_size == 0, t->size() == 0);
+      wrapped = wrapped || r.second_size > 0;
+      for (size_t i = 0; i < t->size(); ++i) {
+        const TraceEntry* e = i < r.first_size ? r.first + i : r.second + (i - r.first_size);
+        ASSERT_EQ(e, &t->entry(i)) << "entry " << i << " after " << k + 1 << " adds";
+      }
+    }
+    EXPECT_TRUE(wrapped) << "the ring never wrapped around";
+    t->clear();
+    const Trace::Runs r = t->runs();
+    EXPECT_EQ(r.first_size + r.second_size, 0u);
+  }
+}
+
 // The definition of the enumerated traces written out directly (every entry searched for every
 // incoming index), to check the trace's bookkeeping against: the same entries, indices, weights
 // and decays, bit for bit.

@@ -42,6 +42,16 @@ class Trace : public Configurable {
   virtual size_t size() const = 0;
   // Entries in any order (0 <= i < size()).
   virtual const TraceEntry& entry(size_t i) const = 0;
+
+  // All size() entries as at most two contiguous runs (a ring buffer's two halves), in the
+  // order of entry(i): a representation walks them without a call per entry.
+  struct Runs {
+    const TraceEntry* first = nullptr;
+    size_t first_size = 0;
+    const TraceEntry* second = nullptr;
+    size_t second_size = 0;
+  };
+  virtual Runs runs() const = 0;
 };
 
 }  // namespace grl
