@@ -114,7 +114,7 @@ class TileCodingProjector : public Projector {
       std::copy(in.data(), in.data() + n, joined_.data());
       std::copy(v.data(), v.data() + v.size(), joined_.data() + n);
       if (shared) {
-        project(joined_, &(*out)[k], false, static_cast<size_t>(n), &prefix_ready);
+        project(joined_, &(*out)[k], false, static_cast<size_t>(n), &prefix_ready, false);
       } else {
         project(joined_, &(*out)[k], safe_ == 2);
       }
@@ -127,8 +127,10 @@ class TileCodingProjector : public Projector {
   // instantiated per input dimension so that its state stays in registers.
   // With prefix > 0 (no collision detection only), the hash state after the first `prefix`
   // dimensions comes from prefix_h_, computed on first use (*prefix_ready).
+  // search = false skips the cache search (the result is still cached): variants of a new
+  // input are almost never there.
   void project(const Vector& in, Projection* out, bool claim, size_t prefix = 0,
-               bool* prefix_ready = nullptr) const {
+               bool* prefix_ready = nullptr, bool search = true) const {
     const size_t n = static_cast<size_t>(scale_.size());
     if (static_cast<size_t>(in.size()) != n) {
       throw ConfigError("input has " + std::to_string(in.size()) + " dimensions but 'resolution' has " +
@@ -137,8 +139,8 @@ class TileCodingProjector : public Projector {
     }
     const bool cached = safe_ == 0 && owns_cache();
     uint64_t key = 0;
-    if (cached) {
-      key = input_key(in);
+    if (cached) key = input_key(in);
+    if (cached && search) {
       for (const CacheEntry& e : cache_) {
         if (e.key == key && e.valid && e.input.size() == in.size() && e.input == in) {
           out->set_index(e.indices.size());
