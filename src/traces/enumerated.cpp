@@ -233,10 +233,13 @@ class EnumeratedTrace : public Trace {
   size_t replace_binary(size_t s) {
     TraceEntry& entry = ring_[s];
     const bool own = entry.projection.weights.empty();
-    const std::vector<int64_t>& indices = entry.projection.indices;
-    owners_.reserve(indices.size());
+    // Read through locals: the stores below (duplicates_ holds chars) could otherwise alias the
+    // vector's own pointers, and the compiler would reload them at every index.
+    const int64_t* indices = entry.projection.indices.data();
+    const size_t n = entry.projection.indices.size();
+    owners_.reserve(n);
     size_t valid = 0;
-    for (size_t j = 0; j < indices.size(); ++j) {
+    for (size_t j = 0; j < n; ++j) {
       const int64_t idx = indices[j];
       if (idx == Projection::kInvalid) continue;
       ++valid;
