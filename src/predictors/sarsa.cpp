@@ -3,12 +3,12 @@
 //   delta = r + gamma^tau Q(s', a') - Q(s, a)      (just r - Q(s, a) at an absorbing state)
 //   Q(s, a) += alpha delta;  every trace entry e += alpha delta (gamma lambda)^tau weight(e);
 //   then (s, a) joins the trace with decay (gamma lambda)^tau.
-#include <cmath>
 
 #include "grl/predictors/predictor.h"
 #include "grl/projectors/projector.h"
 #include "grl/representations/representation.h"
 #include "grl/traces/trace.h"
+#include "td_common.h"
 
 namespace grl {
 namespace {
@@ -50,14 +50,9 @@ class SarsaPredictor : public LoggedPredictor {
     if (!t.terminal) {
       concatenate(t.obs, t.action, &in_);
       projector_->project(in_, &next_);
-      target += power(gamma_, t.tau) * representation_->value(next_);
+      target += td::power(gamma_, t.tau) * representation_->value(next_);
     }
-    const double delta = representation_->update_toward(p_, target, alpha_);
-    if (trace_) {
-      const double decay = power(gamma_ * lambda_, t.tau);
-      representation_->update(*trace_, alpha_ * delta * decay);
-      trace_->add(p_, decay);
-    }
+    td::td_step(*representation_, trace_, p_, target, alpha_, td::power(gamma_ * lambda_, t.tau));
   }
 
   void finalize() override {
@@ -65,8 +60,6 @@ class SarsaPredictor : public LoggedPredictor {
   }
 
  private:
-  static double power(double base, double tau) { return tau == 1 ? base : std::pow(base, tau); }
-
   double alpha_ = 0.2, gamma_ = 0.97, lambda_ = 0.65;
   Projector* projector_ = nullptr;
   Representation* representation_ = nullptr;
