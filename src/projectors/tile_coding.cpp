@@ -107,6 +107,12 @@ class TileCodingProjector : public Projector {
     // so without collision detection the hash state after those dimensions is computed once
     // per tiling and shared (the same arithmetic, so the same indices).
     const bool shared = safe_ == 0 && n > 0;
+#if GRL_TILE_CODING_SIMD
+    if (shared && simd_) {
+      project_variants_simd(in, variants, out);
+      return;
+    }
+#endif
     bool prefix_ready = false;
     for (size_t k = 0; k < variants.size(); ++k) {
       const Vector& v = variants[k];
@@ -163,6 +169,53 @@ class TileCodingProjector : public Projector {
       e.valid = true;
     }
   }
+
+#if GRL_TILE_CODING_SIMD
+  // The batch above on the vector kernel, without collision detection: the same arithmetic
+  // (so the same indices and cache entries) with the per-call checks done once per batch and
+  // the short copies inline.
+  void project_variants_simd(const Vector& in, const std::vector<Vector>& variants,
+                             std::vector<Projection>* out) const {
+    const size_t n = static_cast<size_t>(in.size()), total = static_cast<size_t>(scale_.size());
+    const size_t t = static_cast<size_t>(tilings_);
+    const bool cached = owns_cache();
+    bool prefix_ready = false;
+    for (size_t k = 0; k < variants.size(); ++k) {
+      const Vector& v = variants[k];
+      const size_t m = static_cast<size_t>(v.size());
+      if (n + m != total) {
+        throw ConfigError("input has " + std::to_string(n + m) + " dimensions but 'resolution' has " +
+                              std::to_string(total),
+                          path());
+      }
+      if (static_cast<size_t>(joined_.size()) != total) joined_.resize(static_cast<Eigen::Index>(total));
+      double* joined = joined_.data();
+      for (size_t i = 0; i < n; ++i) joined[i] = in.data()[i];
+      for (size_t i = 0; i < m; ++i) joined[n + i] = v.data()[i];
+      uint32_t* prefix = prefix_h_.data();
+      uint32_t* work = work_h_.data();
+      if (!prefix_ready) {
+        std::fill(prefix, prefix + lanes_, 449u ^ static_cast<uint32_t>(total + 1));
+        mix_simd(joined_, 0, n, prefix);
+        prefix_ready = true;
+      }
+      std::memcpy(work, prefix, lanes_ * sizeof(uint32_t));
+      mix_simd(joined_, n, total, work);
+      Projection& p = (*out)[k];
+      p.set_index(t);
+      finish_simd(work, p.indices.data());
+      if (cached) {
+        CacheEntry& e = cache_[cache_next_];
+        cache_next_ = (cache_next_ + 1) % cache_.size();
+        for (size_t i = 0; i < total; ++i) e.input.data()[i] = joined[i];  // sized in configure()
+        e.indices.resize(t);  // reserved in configure()
+        std::memcpy(e.indices.data(), p.indices.data(), t * sizeof(int64_t));
+        e.key = input_key(joined_);
+        e.valid = true;
+      }
+    }
+  }
+#endif
 
   static uint64_t input_key(const Vector& in) {
     uint64_t k = static_cast<uint64_t>(in.size());

@@ -243,21 +243,39 @@ TEST(TileCoding, VectorAndScalarKernelsMatchTheIndependentImplementation) {
   unsetenv("GRL_NO_SIMD");
 }
 
+// A power-of-two memory without collision detection takes the vector kernel's batch path
+// where the processor has AVX2; its projections are also cached, so the single projections
+// after the batch come from the cache and are checked against a fresh projector as well.
 TEST(TileCoding, ActionVariantsEqualProjectingTheJoinedInput) {
-  for (const char* safe : {"0", "1", "2"}) {
-    auto tree = tile_coder(std::string("  tilings: 16\n  memory: 100003\n  safe: ") + safe +
-                           "\n  resolution: [0.31415, 3.1415, 3]\n  wrapping: [6.283, 0, 0]\n");
-    const auto& p = *tree->get<Projector>("p");
-    Vector obs(2);
-    obs << 2.5, -7.0;
-    std::vector<Vector> actions = {Vector::Constant(1, -3), Vector::Constant(1, 0),
-                                   Vector::Constant(1, 3)};
-    std::vector<Projection> out;
-    p.project(obs, actions, &out);
-    ASSERT_GE(out.size(), 3u);
-    for (size_t k = 0; k < 3; ++k) {
-      EXPECT_EQ(out[k].indices, indices(p, {2.5, -7.0, actions[k][0]}))
-          << "safe " << safe << " action " << k;
+  for (const char* memory : {"100003", "8388608"}) {
+    for (const char* safe : {"0", "1", "2"}) {
+      const std::string params = std::string("  tilings: 16\n  memory: ") + memory + "\n  safe: " + safe +
+                                 "\n  resolution: [0.31415, 3.1415, 3]\n  wrapping: [6.283, 0, 0]\n";
+      auto tree = tile_coder(params);
+      const auto& p = *tree->get<Projector>("p");
+      Vector obs(2);
+      obs << 2.5, -7.0;
+      std::vector<Vector> actions = {Vector::Constant(1, -3), Vector::Constant(1, 0),
+                                     Vector::Constant(1, 3)};
+      std::vector<Projection> out;
+      p.project(obs, actions, &out);
+      ASSERT_GE(out.size(), 3u);
+      for (size_t k = 0; k < 3; ++k) {
+        auto fresh = tile_coder(params);
+        const auto expected = indices(*fresh->get<Projector>("p"), {2.5, -7.0, actions[k][0]});
+        EXPECT_EQ(out[k].indices, expected) << "memory " << memory << " safe " << safe << " action " << k;
+        EXPECT_EQ(indices(p, {2.5, -7.0, actions[k][0]}), expected)
+            << "memory " << memory << " safe " << safe << " action " << k;
+      }
+      // A variant of the wrong size is an error that names both sizes.
+      const std::vector<Vector> bad = {Vector::Constant(2, 0)};
+      try {
+        p.project(obs, bad, &out);
+        ADD_FAILURE() << "no error for a 4-dimensional input";
+      } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("input has 4 dimensions but 'resolution' has 3"), std::string::npos)
+            << e.what();
+      }
     }
   }
 }
