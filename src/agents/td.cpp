@@ -35,6 +35,7 @@ class TdAgent : public Agent {
     transition_.obs = obs.v;
     transition_.action = action->v;
     transition_.terminal = false;
+    policy_->chosen_read(&transition_.next_read);
     predictor_->update(transition_);
     transition_.prev_obs.swap(transition_.obs);
     transition_.prev_action = action->v;
@@ -45,6 +46,7 @@ class TdAgent : public Agent {
     transition_.reward = reward;
     transition_.obs = obs.v;
     transition_.terminal = true;
+    transition_.next_read = {};
     predictor_->update(transition_);
   }
 

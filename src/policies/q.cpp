@@ -50,13 +50,26 @@ class QPolicyBase : public ValuePolicy {
 
   const std::vector<Vector>& actions(const Observation& in) override { return discretizer_->options(in.v); }
 
+  void chosen_read(Transition::ValueRead* out) const override { *out = chosen_; }
+
  protected:
+  // After act() chose action k from values_, read at the representation's version `version`:
+  // Q(s, a_k) for a predictor to reuse, if the projector's batch gives what a single
+  // projection of (s, a_k) would.
+  void remember(size_t k, uint64_t version) {
+    if (version != 0 && projector_->pure())
+      chosen_ = {projector_, representation_, version, values_[static_cast<Eigen::Index>(k)]};
+    else
+      chosen_ = {};
+  }
+
   Discretizer* discretizer_ = nullptr;
   Projector* projector_ = nullptr;
   Representation* representation_ = nullptr;
   Sampler* sampler_ = nullptr;
   std::vector<Projection> projections_;
   Vector values_;
+  Transition::ValueRead chosen_;
 };
 
 class QPolicy : public QPolicyBase {
@@ -65,11 +78,13 @@ class QPolicy : public QPolicyBase {
 
   void act(double time, const Observation& in, Action* out) override {
     values(in, &values_);
+    const uint64_t version = representation_->version();
     const std::vector<Vector>& actions = discretizer_->options(in.v);
     ActionType type = ActionType::kUndefined;
     const size_t k = sampler_->sample(time, values_, &type);
     out->v = actions[k];
     out->type = type;
+    remember(k, version);
   }
 };
 
@@ -108,6 +123,7 @@ class BoundedQPolicy : public QPolicyBase {
   void act(double time, const Observation& in, Action* out) override {
     if (time == 0) has_prev_ = false;
     values(in, &values_);
+    const uint64_t version = representation_->version();
     const std::vector<Vector>& actions = discretizer_->options(in.v);
     ActionType type = ActionType::kUndefined;
     size_t k;
@@ -120,6 +136,7 @@ class BoundedQPolicy : public QPolicyBase {
     out->type = type;
     prev_ = actions[k];
     has_prev_ = true;
+    remember(k, version);
   }
 
   void distribution(const Observation& in, Vector* out) override {

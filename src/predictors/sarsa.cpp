@@ -47,11 +47,7 @@ class SarsaPredictor : public LoggedPredictor {
     concatenate(t.prev_obs, t.prev_action, &in_);
     projector_->project(in_, &p_);
     double target = t.reward;
-    if (!t.terminal) {
-      concatenate(t.obs, t.action, &in_);
-      projector_->project(in_, &next_);
-      target += td::power(gamma_, t.tau) * representation_->value(next_);
-    }
+    if (!t.terminal) target += td::power(gamma_, t.tau) * next_value(t);
     td::td_step(*representation_, trace_, p_, target, alpha_, td::power(gamma_ * lambda_, t.tau));
   }
 
@@ -60,6 +56,18 @@ class SarsaPredictor : public LoggedPredictor {
   }
 
  private:
+  // Q(s', a'): the policy's read of it when that holds (Transition::ValueRead), read anew
+  // otherwise.
+  double next_value(const Transition& t) {
+    const Transition::ValueRead& r = t.next_read;
+    if (r.version != 0 && r.projector == projector_ && r.representation == representation_ &&
+        r.version == representation_->version())
+      return r.value;
+    concatenate(t.obs, t.action, &in_);
+    projector_->project(in_, &next_);
+    return representation_->value(next_);
+  }
+
   double alpha_ = 0.2, gamma_ = 0.97, lambda_ = 0.65;
   Projector* projector_ = nullptr;
   Representation* representation_ = nullptr;

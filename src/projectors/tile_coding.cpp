@@ -91,6 +91,8 @@ class TileCodingProjector : public Projector {
   }
 
   size_t memory() const override { return static_cast<size_t>(memory_); }
+  // Without collision detection a projection is the hash of the input alone.
+  bool pure() const override { return safe_ == 0; }
 
   void project(const Vector& in, Projection* out) const override { project(in, out, safe_ >= 1); }
 

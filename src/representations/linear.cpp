@@ -62,6 +62,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
 
   size_t outputs() const override { return outputs_; }
   size_t size() const override { return memory_ * outputs_; }
+  uint64_t version() const override { return version_; }
 
   double value(const Projection& p) const override {
     if (outputs_ == 1 && p.binary() && !clamped_ && !p.indices.empty()) return binary_sum(p) / static_cast<double>(p.indices.size());
@@ -73,12 +74,16 @@ class LinearRepresentation : public ParameterizedRepresentation {
     for (size_t o = 0; o < outputs_; ++o) (*result)[static_cast<Eigen::Index>(o)] = clamp(raw(p, o), o);
   }
 
-  void update(const Projection& p, double delta) override { update_output(p, 0, delta); }
+  void update(const Projection& p, double delta) override {
+    ++version_;
+    update_output(p, 0, delta);
+  }
 
   // Every trace entry moves by delta * weight, as in Representation::update. A sparse table
   // remembers in each binary entry where its parameters are, so that the entry's later updates
   // (an entry stays in the trace for several steps) need no lookups.
   void update(const Trace& trace, double delta) override {
+    ++version_;
     if (limit_ || outputs_ != 1 || dense_mode_ || sparse_.capacity() > UINT32_MAX) {
       Representation::update(trace, delta);
       return;
@@ -93,6 +98,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
   // sums them, and moved. The positions are remembered, so that the trace entry of this
   // projection (SARSA adds it to the trace next) needs no lookups at its first update.
   double update_toward(const Projection& p, double target, double alpha) override {
+    ++version_;
     if (limit_ || clamped_ || outputs_ != 1 || dense_mode_ || !p.binary() || p.indices.empty() ||
         sparse_.capacity() > UINT32_MAX)
       return Representation::update_toward(p, target, alpha);
@@ -113,6 +119,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
   }
 
   void update(const Projection& p, const Vector& delta) override {
+    ++version_;
     for (size_t o = 0; o < outputs_ && o < static_cast<size_t>(delta.size()); ++o)
       update_output(p, o, delta[static_cast<Eigen::Index>(o)]);
   }
@@ -129,6 +136,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
                             std::to_string(params.size()),
                         path());
     }
+    ++version_;
     for (size_t k = 0; k < size(); ++k) ref(k) = params[static_cast<Eigen::Index>(k)];
   }
 
@@ -148,6 +156,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
   }
 
   void reinitialize() {
+    ++version_;
     key_ = rng().next();
     sparse_.clear();
     if (dense_mode_) {
@@ -421,6 +430,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
           !std::isfinite(item.second))
         throw ConfigError("saved parameters '" + file + "' are truncated or corrupt", path());
     }
+    ++version_;
     key_ = key;
     sparse_.clear();
     if (dense_mode_) {
@@ -433,6 +443,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
   Vector init_min_, init_max_, output_min_, output_max_;
   bool limit_ = false, dense_mode_ = true, clamped_ = false;
   uint64_t key_ = 0;
+  uint64_t version_ = 1;  // see Representation::version()
   std::vector<double> dense_;
   SparseMap<double> sparse_;
   // The positions found by the last two update_toward() calls (epoch 0: none; tables start at

@@ -10,14 +10,19 @@
 namespace grl {
 namespace {
 
-// Action = [time, first observation element].
+// Action = [time, first observation element]; its chosen_read() offers the time as the value.
 class ClockPolicy : public Policy {
  public:
   void act(double time, const Observation& in, Action* out) override {
     out->v = Vector(2);
     out->v << time, in.v[0];
     out->type = ActionType::kGreedy;
+    time_ = time;
   }
+  void chosen_read(Transition::ValueRead* out) const override { *out = {this, nullptr, 7, time_}; }
+
+ private:
+  double time_ = 0;
 };
 GRL_REGISTER_TYPE(ClockPolicy, "mapping/policy/comp_test_clock",
                   "Test-only: action = [time, obs0]");
@@ -70,16 +75,22 @@ TEST(TdAgent, PassesEachTransitionWithTheNextActionToThePredictor) {
   EXPECT_EQ(t0.obs, Vector::Constant(1, 11));
   EXPECT_EQ(t0.action, vec2(0.5, 11));
   EXPECT_FALSE(t0.terminal);
+  // The policy's read of the next action's value goes along (Transition::ValueRead).
+  EXPECT_EQ(t0.next_read.version, 7u);
+  EXPECT_EQ(t0.next_read.projector, tree->get<Policy>("agent/policy"));
+  EXPECT_DOUBLE_EQ(t0.next_read.value, 0.5);
   const Transition& t1 = rec->transitions[1];
   EXPECT_EQ(t1.prev_obs, Vector::Constant(1, 11));
   EXPECT_EQ(t1.prev_action, vec2(0.5, 11));
   EXPECT_EQ(t1.obs, Vector::Constant(1, 12));
   EXPECT_EQ(t1.action, vec2(1.5, 12));
+  EXPECT_DOUBLE_EQ(t1.next_read.value, 1.5);
   // An absorbing end: a terminal transition, no action sampled.
   agent->end(1.0, obs(13), 5.0);
   ASSERT_EQ(rec->transitions.size(), 3u);
   const Transition& t2 = rec->transitions[2];
   EXPECT_TRUE(t2.terminal);
+  EXPECT_EQ(t2.next_read.version, 0u);  // no next action, so no read of its value
   EXPECT_EQ(t2.prev_obs, Vector::Constant(1, 12));
   EXPECT_EQ(t2.prev_action, vec2(1.5, 12));
   EXPECT_EQ(t2.obs, Vector::Constant(1, 13));

@@ -151,5 +151,52 @@ TEST(QPolicy, ReadsTheRealTileCodedRepresentation) {
   EXPECT_DOUBLE_EQ(a.v[0], -3.0 + 3 * static_cast<double>(best));
 }
 
+// After act(), chosen_read() hands out the chosen action's Q value with the projector,
+// representation and version it was read with, for the predictor to reuse (Transition::
+// ValueRead); only when the projector is pure (tile coding without collision detection), for
+// both the plain and the bounded Q policy.
+TEST(QPolicy, HandsOutTheChosenActionsReadOnlyForAPureProjector) {
+  for (const char* type : {"mapping/policy/value/q", "mapping/policy/value/q/bounded"}) {
+    for (const char* safe : {"0", "1"}) {
+      auto tree = testing::build(
+          std::string("d: {type: discretizer/uniform, min: [-3], max: [3], steps: [3]}\n"
+                      "p: {type: projector/tile_coding, tilings: 16, memory: 8388608, safe: ") +
+          safe +
+          ", resolution: [0.31415, 3.1415, 3], wrapping: [6.283, 0, 0]}\n"
+          "r: {type: representation/parameterized/linear, memory: 8388608, init_min: [-1], init_max: [1]}\n"
+          "policy: {type: " + type + ", discretizer: d, projector: p, representation: r, "
+          "sampler: {type: sampler/greedy}" + (std::string(type).find("bounded") != std::string::npos ? ", bound: [6]" : "") + "}\n");
+      auto* policy = tree->get<ValuePolicy>("policy");
+      auto* p = tree->get<Projector>("p");
+      auto* r = tree->get<Representation>("r");
+      Observation obs;
+      obs.v = Vector(2);
+      obs.v << 1.0, -2.0;
+      Action a;
+      policy->act(0.0, obs, &a);
+      Transition::ValueRead read;
+      read.version = 12345;
+      policy->chosen_read(&read);
+      const std::string what = std::string(type) + " safe " + safe;
+      if (std::string(safe) == "1") {
+        EXPECT_EQ(read.version, 0u) << what;
+        EXPECT_EQ(read.projector, nullptr) << what;
+        continue;
+      }
+      EXPECT_EQ(read.projector, p) << what;
+      EXPECT_EQ(read.representation, r) << what;
+      EXPECT_EQ(read.version, r->version()) << what;
+      Vector in(3);
+      in << 1.0, -2.0, a.v[0];
+      Projection proj;
+      p->project(in, &proj);
+      EXPECT_EQ(read.value, r->value(proj)) << what;
+      Vector values;
+      policy->values(obs, &values);
+      EXPECT_EQ(read.value, values.maxCoeff()) << what << ": the greedy sampler's choice";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace grl

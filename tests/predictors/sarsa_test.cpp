@@ -172,6 +172,45 @@ TEST(Sarsa, LambdaWithoutATraceIsAConfigurationError) {
   EXPECT_NE(e.find("trace"), std::string::npos) << e;
 }
 
+// Transition::next_read: SARSA takes Q(s', a') from the policy's read while it holds (the same
+// projector and representation, and the representation's version unchanged), and reads it anew
+// otherwise. Q starts at 1; the read offers 11 instead.
+TEST(Sarsa, TakesThePolicysReadOfTheNextValueOnlyWhileItHolds) {
+  struct Case {
+    const char* what;
+    bool used;
+  };
+  for (const Case& k : {Case{"valid", true}, Case{"stale version", false}, Case{"no version", false},
+                        Case{"other projector", false}, Case{"other representation", false},
+                        Case{"absorbing", false}}) {
+    Chain c(chain());
+    Transition t;
+    t.prev_obs = Vector::Constant(1, 0);
+    t.prev_action = Vector::Constant(1, 0);
+    t.reward = 0;
+    t.obs = Vector::Constant(1, 1);
+    t.action = Vector::Constant(1, 1);
+    const void* projector = c.tree->get<Projector>("projector");
+    t.next_read = {projector, c.q, c.q->version(), 11.0};
+    const std::string what = k.what;
+    if (what == "stale version") {
+      c.q->update(Projection(), 0.0);  // changes nothing but the version
+    } else if (what == "no version") {
+      t.next_read.version = 0;
+    } else if (what == "other projector") {
+      t.next_read.projector = c.q;
+    } else if (what == "other representation") {
+      t.next_read.representation = projector;
+    } else if (what == "absorbing") {
+      t.terminal = true;
+    }
+    c.predictor->update(t);
+    // delta = 0 + 0.9 * 11 - 1 = 8.9 with the read, 0.9 - 1 = -0.1 without; absorbing: 0 - 1.
+    const double expected = what == "absorbing" ? 0.5 : k.used ? 1 + 0.5 * 8.9 : 1 - 0.5 * 0.1;
+    EXPECT_NEAR(c.Q(0, 0), expected, 1e-12) << what;
+  }
+}
+
 TEST(Sarsa, AlphaIsOnline) {
   Chain c(chain());
   c.predictor->walk(Configuration{{"alpha", 0.1}});

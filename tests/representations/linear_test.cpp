@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <numeric>
 
 #include "grl/core/rng.h"
@@ -274,6 +275,46 @@ TEST(LinearRepresentation, SaveAndLoadRoundTrip) {
   EXPECT_THROW(
       rep(*fresh).walk(Configuration{{"action", std::string("load")}, {"file", dir + "/cut-"}}),
       ConfigError);
+}
+
+// version() (Representation::version) changes with every call that may change a prediction, in
+// both storage modes, and stays while the representation is only read: a policy's read of a
+// value is reused (Transition::ValueRead) only while it holds.
+TEST(LinearRepresentation, VersionChangesWithEveryChangeAndOnlyThen) {
+  const std::string dir = testing::temp_dir("linear-version");
+  for (int64_t memory : {kDenseMemory, kSparseMemory}) {
+    auto tree = linear_memory(memory);
+    auto& r = rep(*tree);
+    auto changes = [&](const char* what, const std::function<void()>& call) {
+      const uint64_t before = r.version();
+      call();
+      EXPECT_NE(r.version(), before) << what << ", memory " << memory;
+    };
+    ASSERT_NE(r.version(), 0u) << "the linear representation keeps a version";
+    const uint64_t start = r.version();
+    Vector out;
+    r.value(binary({1, 2}));
+    r.read(binary({1, 2}), &out);
+    EXPECT_EQ(r.version(), start) << "reads, memory " << memory;
+    changes("update(p, delta)", [&] { r.update(binary({1, 2}), 0.5); });
+    changes("update(p, Vector)", [&] { r.update(binary({3}), Vector::Constant(1, 0.5)); });
+    changes("update_toward", [&] { r.update_toward(binary({4, 5}), 1.0, 0.1); });
+    changes("write", [&] { r.write(binary({6}), Vector::Constant(1, 2.0), 1.0); });
+    auto trace_tree = testing::build("t: {type: trace/enumerated/replacing}\n");
+    Trace& trace = *trace_tree->get<Trace>("t");
+    trace.add(binary({7, 8}), 0.6305);
+    changes("update(trace, delta)", [&] { r.update(trace, 0.25); });
+    if (memory == kDenseMemory) {  // (a sparse memory's parameter vector would be 64 MB)
+      const uint64_t before = r.version();
+      const Vector params = r.params();
+      EXPECT_EQ(r.version(), before) << "params()";
+      changes("set_params", [&] { r.set_params(params); });
+    }
+    changes("reset", [&] { r.reset(1); });
+    const std::string prefix = dir + "/m" + std::to_string(memory) + "-";
+    r.walk(Configuration{{"action", std::string("save")}, {"file", prefix}});
+    changes("load", [&] { r.walk(Configuration{{"action", std::string("load")}, {"file", prefix}}); });
+  }
 }
 
 TEST(LinearRepresentation, IndexOutsideTheMemoryAndNonFiniteUpdatesAreErrors) {

@@ -49,6 +49,20 @@ struct Transition {
   Vector obs;
   Vector action;
   bool terminal = false;
+
+  // A value the policy that chose `action` read on its way: Q(obs, action), read with
+  // `projector` from `representation` while the representation's version() was `version`
+  // (Policy::chosen_read). version 0 means there is none. A predictor that would read
+  // Q(obs, action) through the same projector and representation may take `value` instead,
+  // as long as the representation's version is still `version`. Agents that do not set it
+  // leave it empty.
+  struct ValueRead {
+    const void* projector = nullptr;
+    const void* representation = nullptr;
+    uint64_t version = 0;
+    double value = 0.0;
+  };
+  ValueRead next_read;
 };
 
 }  // namespace grl

@@ -16,6 +16,9 @@ class Policy : public Mapping {
   // `time` is the time within the episode: 0 marks an episode start.
   virtual void act(double time, const Observation& in, Action* out) = 0;
   double read(const Vector& input, Vector* result) override;
+  // The value of the action the last act() chose, if the policy read one that a predictor can
+  // reuse (see Transition::ValueRead); empty by default.
+  virtual void chosen_read(Transition::ValueRead* out) const { *out = {}; }
 };
 
 // A policy with an explicit parameter vector (PID or state-feedback gains, an actor's weights):

@@ -17,6 +17,11 @@ class Projector : public Configurable {
                        std::vector<Projection>* out) const;
   // Number of features (the size of the representation's memory).
   virtual size_t memory() const = 0;
+  // True when a projection depends on its input alone (nothing it does, such as claiming slots
+  // for collision detection, changes later projections) and project(in, variants) gives exactly
+  // project(in ++ variant): then a value read through one projection of an input holds for any
+  // other. False by default.
+  virtual bool pure() const { return false; }
 };
 
 }  // namespace grl

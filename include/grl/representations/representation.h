@@ -34,6 +34,10 @@ class Representation : public Configurable {
   virtual double update_toward(const Projection& p, double target, double alpha);
   // End of a batch of writes (batch learners train here).
   virtual void finalize() {}
+  // A number that changes whenever any prediction may have changed (every update, write,
+  // reset, load or set_params), so that a value read at one version holds while the version
+  // does. 0 means the representation does not keep one (the default).
+  virtual uint64_t version() const { return 0; }
 };
 
 // A representation with an explicit parameter vector (linear, ANN): policy search and save/load
