@@ -114,26 +114,34 @@ TEST(QPolicy, EpsilonGreedyDistributionAndFrequencies) {
     EXPECT_NEAR(freq[i], expected[i], 5 * std::sqrt(expected[i] * (1 - expected[i]) / n)) << i;
 }
 
-TEST(QPolicy, ReadsTheRealTileCodedRepresentation) {
-  // With tile coding and a linear representation the policy's values are the representation's
-  // reads of [observation, action] for each action.
-  auto tree = testing::build(
+// A Q policy of `type` over the pendulum's tile coding (collision detection `safe`) and a linear
+// representation, with a greedy sampler; `more` adds policy parameters.
+std::unique_ptr<ConfigTree> tile_coded_q(const std::string& type, const std::string& safe = "0",
+                                         const std::string& more = "") {
+  return testing::build(
       "d: {type: discretizer/uniform, min: [-3], max: [3], steps: [3]}\n"
-      "p:\n"
-      "  type: projector/tile_coding\n"
-      "  tilings: 16\n"
-      "  memory: 8388608\n"
-      "  resolution: [0.31415, 3.1415, 3]\n"
-      "  wrapping: [6.283, 0, 0]\n"
+      "p: {type: projector/tile_coding, tilings: 16, memory: 8388608, safe: " + safe +
+      ", resolution: [0.31415, 3.1415, 3], wrapping: [6.283, 0, 0]}\n"
       "r: {type: representation/parameterized/linear, memory: 8388608}\n"
-      "policy: {type: mapping/policy/value/q, discretizer: d, projector: p, representation: r, "
-      "sampler: {type: sampler/greedy}}\n");
-  auto* policy = tree->get<ValuePolicy>("policy");
-  auto* p = tree->get<Projector>("p");
-  auto* r = tree->get<Representation>("r");
+      "policy: {type: " + type + ", discretizer: d, projector: p, representation: r, "
+      "sampler: {type: sampler/greedy}" + more + "}\n");
+}
+
+Observation pendulum_state() {
   Observation obs;
   obs.v = Vector(2);
   obs.v << 1.0, -2.0;
+  return obs;
+}
+
+TEST(QPolicy, ReadsTheRealTileCodedRepresentation) {
+  // With tile coding and a linear representation the policy's values are the representation's
+  // reads of [observation, action] for each action.
+  auto tree = tile_coded_q("mapping/policy/value/q");
+  auto* policy = tree->get<ValuePolicy>("policy");
+  auto* p = tree->get<Projector>("p");
+  auto* r = tree->get<Representation>("r");
+  const Observation obs = pendulum_state();
   Vector values;
   policy->values(obs, &values);
   ASSERT_EQ(values.size(), 3);
@@ -158,20 +166,11 @@ TEST(QPolicy, ReadsTheRealTileCodedRepresentation) {
 TEST(QPolicy, HandsOutTheChosenActionsReadOnlyForAPureProjector) {
   for (const char* type : {"mapping/policy/value/q", "mapping/policy/value/q/bounded"}) {
     for (const char* safe : {"0", "1"}) {
-      auto tree = testing::build(
-          std::string("d: {type: discretizer/uniform, min: [-3], max: [3], steps: [3]}\n"
-                      "p: {type: projector/tile_coding, tilings: 16, memory: 8388608, safe: ") +
-          safe +
-          ", resolution: [0.31415, 3.1415, 3], wrapping: [6.283, 0, 0]}\n"
-          "r: {type: representation/parameterized/linear, memory: 8388608, init_min: [-1], init_max: [1]}\n"
-          "policy: {type: " + type + ", discretizer: d, projector: p, representation: r, "
-          "sampler: {type: sampler/greedy}" + (std::string(type).find("bounded") != std::string::npos ? ", bound: [6]" : "") + "}\n");
+      auto tree = tile_coded_q(type, safe, std::string(type).find("bounded") != std::string::npos ? ", bound: [6]" : "");
       auto* policy = tree->get<ValuePolicy>("policy");
       auto* p = tree->get<Projector>("p");
       auto* r = tree->get<Representation>("r");
-      Observation obs;
-      obs.v = Vector(2);
-      obs.v << 1.0, -2.0;
+      const Observation obs = pendulum_state();
       Action a;
       policy->act(0.0, obs, &a);
       Transition::ValueRead read;
