@@ -40,6 +40,7 @@ class EnumeratedTrace : public Trace {
     entry.weight = 1.0;
     entry.decay = decay;
     duplicates_[s] = false;
+    serials_[s] = next_serial_++;
     if (weighted(p)) ++weighted_;
     // replace_binary counts the valid indices on its way.
     entry.valid = remove ? replace_binary(s) : valid_indices(p);
@@ -55,21 +56,7 @@ class EnumeratedTrace : public Trace {
   }
 
   void clear() override {
-    // Every owner record is the record of a valid index of a binary entry. When there are few
-    // records, sweeping the clusters of those indices is cheaper than resetting the whole table
-    // (with lambda = 0 the trace is cleared at every step, and holds one entry).
-    if (replacing_ && owners_.sparse()) {
-      for (size_t k = 0; k < count_; ++k) {
-        const TraceEntry& e = at(k);
-        const Projection& q = e.projection;
-        if (!q.binary() || e.valid == 0) continue;
-        for (int64_t idx : q.indices)
-          if (idx != Projection::kInvalid) owners_.sweep(idx);
-      }
-      owners_.forget_all();
-    } else {
-      owners_.clear();
-    }
+    owners_.clear(next_serial_);  // takes no time (see OwnerTable)
     head_ = 0;
     count_ = 0;
     total_decay_ = 1.0;
@@ -95,84 +82,65 @@ class EnumeratedTrace : public Trace {
   // position), so that a new projection finds the older occurrences of its indices with one
   // lookup each instead of a search through every entry. A valid index is in at most one entry
   // (the newest that holds it), apart from repeats within one projection.
+  //
+  // Every entry gets a serial number when it joins (serials_, per ring slot; 0 once it has left),
+  // and a record names the serial of the entry it points into. A record is
+  // - empty when its serial is below the table's floor: clear() raises the floor, so emptying
+  //   the table takes no time (with lambda = 0 the trace is cleared at every step);
+  // - live when its entry still has that serial;
+  // - otherwise a tombstone: its entry has left the trace (an entry leaving costs one store, not
+  //   one erase per index), or a weighted entry took its index (bury()). A tombstone keeps its cluster together for probing, and is taken
+  //   over by its own key. When the table is full, rebuild_owners() records the live entries
+  //   again above a new floor.
   class OwnerTable {
    public:
     struct Record {
       int64_t key;
       uint32_t slot, pos;
+      uint64_t serial;
     };
-
-    void clear() {
-      if (size_ == 0) return;
-      for (Record& r : records_) r.key = Projection::kInvalid;
+    // Empties the table; the next records need serials of at least `floor`.
+    void clear(uint64_t floor) {
+      floor_ = floor;
       size_ = 0;
     }
 
-    // At most one record in 16 is in use.
-    bool sparse() const { return !records_.empty() && size_ * 16 <= records_.size(); }
+    bool empty(const Record& r) const { return r.serial < floor_; }
 
-    // Empties the run of records from key's home to the next empty record. Once this has been
-    // done for the keys of all records, every record is empty (a record lies in the run that
-    // starts at its key's home, and an earlier sweep that emptied part of that run started
-    // inside it and so emptied the rest of it too); then call forget_all().
-    void sweep(int64_t key) {
-      for (size_t i = home(key); records_[i].key != Projection::kInvalid; i = (i + 1) & mask_)
-        records_[i].key = Projection::kInvalid;
-    }
-    void forget_all() { size_ = 0; }
+    // Whether n more records fit (the table is at most a quarter full, tombstones included).
+    bool room(size_t n) const { return (size_ + n) * kLoad <= records_.size(); }
 
-    Record* find(int64_t key) {
-      if (records_.empty()) return nullptr;
-      for (size_t i = home(key);; i = (i + 1) & mask_) {
-        Record& r = records_[i];
-        if (r.key == key) return &r;
-        if (r.key == Projection::kInvalid) return nullptr;
+    // An empty table of at least `capacity` records (a power of two, at least 1024: 24 KB); it
+    // never shrinks, so that a trace in use does not allocate again.
+    void reset(size_t capacity, uint64_t floor) {
+      size_t c = 1024;
+      while (c < capacity) c *= 2;
+      if (c > records_.size()) {
+        records_.assign(c, Record{Projection::kInvalid, 0, 0, 0});
+        mask_ = c - 1;
       }
+      clear(floor);
     }
 
-    // Makes room for n more records.
-    void reserve(size_t n) {
-      while ((size_ + n) * kLoad > records_.size()) grow();
-    }
-
-    // The record of `key`, or the empty record where it would be inserted (key kInvalid; fill
-    // it with occupy() or leave it empty); call reserve() first. The table is at most a
-    // quarter full (and has at least 1024 records, 16 KB), so that most probes end at the
-    // first record.
+    // The record of `key`, or the empty record where it would be inserted (fill it with
+    // occupy() or leave it empty); room() must hold for it. Most probes end at the first record.
     Record* probe(int64_t key) {
       for (size_t i = home(key);; i = (i + 1) & mask_) {
         Record& r = records_[i];
-        if (r.key == key || r.key == Projection::kInvalid) return &r;
+        if (empty(r) || r.key == key) return &r;
       }
     }
 
-    void occupy(Record* r, int64_t key, uint32_t slot, uint32_t pos) {
-      *r = {key, slot, pos};
+    void occupy(Record* r, int64_t key, uint32_t slot, uint32_t pos, uint64_t serial) {
+      *r = {key, slot, pos, serial};
       ++size_;
     }
 
-    // Inserts a key that is not in the table.
-    void insert(int64_t key, uint32_t slot, uint32_t pos) {
-      reserve(1);
-      occupy(probe(key), key, slot, pos);
-    }
-
-    // Removes a record found by find() (linear probing: later records of the cluster move up).
-    void erase(Record* r) {
-      size_t i = static_cast<size_t>(r - records_.data());
-      for (size_t j = (i + 1) & mask_;; j = (j + 1) & mask_) {
-        const Record& next = records_[j];
-        if (next.key == Projection::kInvalid) break;
-        const size_t h = home(next.key);
-        // `next` may fill the hole at i if its home is not cyclically within (i, j].
-        const bool stays = i <= j ? (i < h && h <= j) : (i < h || h <= j);
-        if (!stays) {
-          records_[i] = next;
-          i = j;
-        }
-      }
-      records_[i].key = Projection::kInvalid;
-      --size_;
+    // Makes a record a tombstone: `nowhere` is a slot whose serial is always 0. (Its serial is
+    // the floor, so that the next clear() empties it.)
+    void bury(Record* r, uint32_t nowhere) {
+      r->slot = nowhere;
+      r->serial = floor_;
     }
 
    private:
@@ -182,18 +150,9 @@ class EnumeratedTrace : public Trace {
       return static_cast<size_t>((static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ULL) >> 40) & mask_;
     }
 
-    void grow() {
-      std::vector<Record> old;
-      old.swap(records_);
-      records_.assign(std::max<size_t>(1024, old.size() * 2), Record{Projection::kInvalid, 0, 0});
-      mask_ = records_.size() - 1;
-      size_ = 0;
-      for (const Record& r : old)
-        if (r.key != Projection::kInvalid) insert(r.key, r.slot, r.pos);
-    }
-
     std::vector<Record> records_;
     size_t mask_ = 0, size_ = 0;
+    uint64_t floor_ = 1;
   };
 
   // The ring's size is always a power of two (8, 16, ...), so positions wrap with a mask.
@@ -212,17 +171,37 @@ class EnumeratedTrace : public Trace {
     }
     ring_.swap(bigger);
     duplicates_.swap(duplicates);
+    serials_.assign(size + 1, 0);  // and serials_[size], always 0 (OwnerTable::bury)
     head_ = 0;
     // The slots moved: record the owners again.
-    owners_.clear();
-    if (!replacing_) return;
+    rebuild_owners(0);
+  }
+
+  // Records the valid indices of the binary entries again, in a table with room for `more`
+  // records besides, sized for many steps of tombstones: every entry gets a new serial above
+  // the new floor, so every older record is empty.
+  void rebuild_owners(size_t more) {
+    if (!replacing_) {  // no owner table; serials are kept all the same
+      for (size_t k = 0; k < count_; ++k) serials_[(head_ + k) & (ring_.size() - 1)] = next_serial_++;
+      return;
+    }
+    size_t live = 0;
     for (size_t k = 0; k < count_; ++k) {
-      const Projection& q = ring_[k].projection;
+      const TraceEntry& e = at(k);
+      if (e.projection.binary()) live += e.valid;
+    }
+    owners_.reset(16 * (live + more), next_serial_);
+    for (size_t k = 0; k < count_; ++k) {
+      const size_t s = (head_ + k) & (ring_.size() - 1);
+      serials_[s] = next_serial_++;
+      const Projection& q = ring_[s].projection;
       if (!q.binary()) continue;
       for (size_t j = 0; j < q.indices.size(); ++j) {
         const int64_t idx = q.indices[j];
-        if (idx != Projection::kInvalid && owners_.find(idx) == nullptr)
-          owners_.insert(idx, static_cast<uint32_t>(k), static_cast<uint32_t>(j));
+        if (idx == Projection::kInvalid) continue;
+        OwnerTable::Record* r = owners_.probe(idx);
+        if (owners_.empty(*r))
+          owners_.occupy(r, idx, static_cast<uint32_t>(s), static_cast<uint32_t>(j), serials_[s]);
       }
     }
   }
@@ -237,27 +216,33 @@ class EnumeratedTrace : public Trace {
     // vector's own pointers, and the compiler would reload them at every index.
     const int64_t* indices = entry.projection.indices.data();
     const size_t n = entry.projection.indices.size();
-    owners_.reserve(n);
+    if (!owners_.room(n)) {
+      rebuild_owners(n);
+      serials_[s] = next_serial_++;  // above the new floor, as the older entries' serials
+    }
+    const uint64_t serial = serials_[s];
+    const uint64_t* serials = serials_.data();
     size_t valid = 0;
     for (size_t j = 0; j < n; ++j) {
       const int64_t idx = indices[j];
       if (idx == Projection::kInvalid) continue;
       ++valid;
       OwnerTable::Record* r = owners_.probe(idx);
-      if (r->key == Projection::kInvalid) {
-        if (own) owners_.occupy(r, idx, static_cast<uint32_t>(s), static_cast<uint32_t>(j));
+      if (owners_.empty(*r)) {
+        if (own) owners_.occupy(r, idx, static_cast<uint32_t>(s), static_cast<uint32_t>(j), serial);
         continue;
       }
-      if (r->slot == s) {  // a repeat within the new projection
-        duplicates_[s] = true;
-        continue;
+      if (serials[r->slot] == r->serial) {  // live: idx is in that entry
+        if (r->slot == s) {                 // a repeat within the new projection
+          duplicates_[s] = true;
+          continue;
+        }
+        invalidate(r->slot, r->pos, idx);
       }
-      invalidate(r->slot, r->pos, idx);
       if (own) {
-        r->slot = static_cast<uint32_t>(s);
-        r->pos = static_cast<uint32_t>(j);
+        *r = {idx, static_cast<uint32_t>(s), static_cast<uint32_t>(j), serial};
       } else {
-        owners_.erase(r);
+        owners_.bury(r, static_cast<uint32_t>(ring_.size()));
       }
     }
     return valid;
@@ -288,13 +273,7 @@ class EnumeratedTrace : public Trace {
     const size_t s = head_;
     const Projection& q = ring_[s].projection;
     if (weighted(q)) --weighted_;
-    if (replacing_ && q.binary() && ring_[s].valid != 0) {
-      for (int64_t idx : q.indices) {
-        if (idx == Projection::kInvalid) continue;
-        OwnerTable::Record* r = owners_.find(idx);
-        if (r != nullptr && r->slot == s) owners_.erase(r);
-      }
-    }
+    serials_[s] = 0;  // its owner records are tombstones now
     head_ = (head_ + 1) & (ring_.size() - 1);
     --count_;
   }
@@ -367,6 +346,9 @@ class EnumeratedTrace : public Trace {
   double threshold_;
   std::vector<TraceEntry> ring_;
   std::vector<char> duplicates_;   // per ring slot: the projection repeats an index
+  std::vector<uint64_t> serials_;  // per ring slot: the entry's serial (OwnerTable), 0 for none;
+                                   // one more element, always 0
+  uint64_t next_serial_ = 1;
   size_t head_ = 0, count_ = 0;
   size_t weighted_ = 0;            // weighted index entries in the ring
   double total_decay_ = 1.0;

@@ -305,12 +305,14 @@ void expect_same(const Trace& t, const ModelTrace& m, int step) {
 // Random projections over a small feature range, so that consecutive projections share many
 // indices and repeat indices within themselves; decays mostly near gamma*lambda, sometimes below
 // the thresholds (which clear), sometimes near 1 (which grow the queue).
-void compare_with_model(const char* kind, bool replacing, bool mixed, uint64_t seed) {
+// With drift > 0 the 60 features move up by `drift` every step (as the tiles of a moving state do)
+// and no decay is low enough to clear the trace (only the rare explicit clears do).
+void compare_with_model(const char* kind, bool replacing, bool mixed, uint64_t seed, int64_t drift = 0) {
   auto tree = trace(kind);
   auto* t = tree->get<Trace>("t");
   ModelTrace m{replacing, replacing ? 0.01 : 0.0001, {}};
   Rng rng(seed);
-  for (int step = 0; step < 4000; ++step) {
+  for (int step = 0; step < (drift > 0 ? 30000 : 4000); ++step) {
     Projection p;
     const double kind_draw = rng.uniform();
     if (mixed && kind_draw < 0.05) {
@@ -325,12 +327,13 @@ void compare_with_model(const char* kind, bool replacing, bool mixed, uint64_t s
         p.set_index(n);
       }
       for (size_t j = 0; j < n; ++j) {
-        p.indices[j] = rng.uniform() < 0.03 ? Projection::kInvalid : static_cast<int64_t>(rng.integer(60));
+        p.indices[j] = rng.uniform() < 0.03 ? Projection::kInvalid : drift * step + static_cast<int64_t>(rng.integer(60));
         if (weights) p.weights[j] = rng.uniform(0.1, 1.0);
       }
     }
     const double d = rng.uniform();
-    const double decay = d < 0.01 ? 0.0 : d < 0.02 ? 0.005 : d < 0.2 ? 0.999 : 0.6305;
+    const double decay = drift > 0 ? (d < 0.1 ? 0.999 : 0.6305)
+                                   : d < 0.01 ? 0.0 : d < 0.02 ? 0.005 : d < 0.2 ? 0.999 : 0.6305;
     t->add(p, decay);
     m.add(p, decay);
     ASSERT_NO_FATAL_FAILURE(expect_same(*t, m, step));
@@ -348,6 +351,16 @@ TEST(ReplacingTrace, MatchesTheDefinitionOnRandomBinaryProjections) {
 
 TEST(ReplacingTrace, MatchesTheDefinitionOnMixedProjections) {
   for (uint64_t seed : {4, 5, 6}) compare_with_model("replacing", true, true, seed);
+}
+
+// Drifting features: the indices of departed entries are rarely seen again, so their owner
+// records (tombstones) fill the owner table, which is rebuilt many times, while newer entries
+// still share indices with the live ones.
+TEST(ReplacingTrace, MatchesTheDefinitionWhileDepartedEntriesFillTheOwnerTable) {
+  for (int64_t drift : {1, 3}) {
+    compare_with_model("replacing", true, false, 9, drift);
+    compare_with_model("replacing", true, true, 10, drift);
+  }
 }
 
 TEST(AccumulatingTrace, MatchesTheDefinitionOnRandomProjections) {
