@@ -145,20 +145,37 @@ class Page:
         if value.startswith("new:"):
             wait_for(lambda: self.d.find(".object%s" % css_path(path)), 10, "object at " + path)
 
+    def field(self, path):
+        """The text in the field of a parameter as the page shows it now (None: no field)."""
+        return self.d.script("const e = document.querySelector(arguments[0]); return e ? e.value : null;",
+                             ".param%s > .line input" % css_path(path))
+
     def set(self, path, text):
-        """Types a value into the text field of a parameter."""
+        """Types a value into the text field of a parameter, again until the field shows it (the
+        page may re-render while the keys arrive, on a loaded machine)."""
         css = ".param%s > .line input" % css_path(path)
-        field = wait_for(lambda: self.d.find(css), 10, "input of " + path)
-        self.d.script("arguments[0].scrollIntoView({block: 'center'});", {WebDriver.ELEMENT: field})
-        self.d.clear(field)
-        self.d.type(field, text)
+
+        def typed():
+            field = self.d.find(css)
+            self.d.script("arguments[0].scrollIntoView({block: 'center'});", {WebDriver.ELEMENT: field})
+            self.d.clear(field)
+            self.d.type(field, text)
+            return self.field(path) == text
+        wait_for(typed, 10, "%r in the input of %s" % (text, path))
 
     def pick(self, path, value):
-        """Clicks one of the offered choices (provided values, earlier parameters)."""
+        """Clicks one of the offered choices (provided values, earlier parameters), again until
+        the field shows it (a click can land while the page re-renders)."""
         css = ".param%s .choice[data-value=\"%s\"]" % (css_path(path), value)
-        chip = wait_for(lambda: self.d.find(css), 10, "choice %s of %s" % (value, path))
-        self.d.script("arguments[0].scrollIntoView({block: 'center'});", {WebDriver.ELEMENT: chip})
-        self.d.click(chip)
+
+        def picked():
+            if self.field(path) == value:
+                return True
+            chip = self.d.find(css)
+            self.d.script("arguments[0].scrollIntoView({block: 'center'});", {WebDriver.ELEMENT: chip})
+            self.d.click(chip)
+            return self.field(path) == value
+        wait_for(picked, 10, "choice %s of %s" % (value, path))
 
     def status(self):
         return self.d.text(self.d.find("#status"))
