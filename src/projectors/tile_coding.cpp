@@ -117,10 +117,7 @@ class TileCodingProjector : public Projector {
 #endif
     bool prefix_ready = false;
     for (size_t k = 0; k < variants.size(); ++k) {
-      const Vector& v = variants[k];
-      if (joined_.size() != n + v.size()) joined_.resize(n + v.size());
-      std::copy(in.data(), in.data() + n, joined_.data());
-      std::copy(v.data(), v.data() + v.size(), joined_.data() + n);
+      join(in, variants[k]);
       if (shared) {
         project(joined_, &(*out)[k], false, static_cast<size_t>(n), &prefix_ready, false);
       } else {
@@ -140,11 +137,7 @@ class TileCodingProjector : public Projector {
   void project(const Vector& in, Projection* out, bool claim, size_t prefix = 0,
                bool* prefix_ready = nullptr, bool search = true) const {
     const size_t n = static_cast<size_t>(scale_.size());
-    if (static_cast<size_t>(in.size()) != n) {
-      throw ConfigError("input has " + std::to_string(in.size()) + " dimensions but 'resolution' has " +
-                            std::to_string(n),
-                        path());
-    }
+    check_dimensions(static_cast<size_t>(in.size()));
     const bool cached = safe_ == 0 && owns_cache();
     uint64_t key = 0;
     if (cached) key = input_key(in);
@@ -162,14 +155,37 @@ class TileCodingProjector : public Projector {
     } else {
       compute(in, out, claim);
     }
-    if (cached) {
-      CacheEntry& e = cache_[cache_next_];
-      cache_next_ = (cache_next_ + 1) % cache_.size();
-      std::copy(in.data(), in.data() + n, e.input.data());  // sized in configure()
-      e.indices = out->indices;
-      e.key = key;
-      e.valid = true;
-    }
+    if (cached) remember(in, *out, key);
+  }
+
+  void check_dimensions(size_t dims) const {
+    if (dims != static_cast<size_t>(scale_.size())) [[unlikely]] dimension_error(dims);
+  }
+
+  [[noreturn, gnu::noinline, gnu::cold]] void dimension_error(size_t dims) const {
+    throw ConfigError("input has " + std::to_string(dims) + " dimensions but 'resolution' has " +
+                          std::to_string(scale_.size()),
+                      path());
+  }
+
+  // joined_ = [in ++ v] (n + v.size() elements; allocates only when that size changes).
+  void join(const Vector& in, const Vector& v) const {
+    const size_t n = static_cast<size_t>(in.size()), m = static_cast<size_t>(v.size());
+    if (static_cast<size_t>(joined_.size()) != n + m) joined_.resize(static_cast<Eigen::Index>(n + m));
+    double* joined = joined_.data();
+    for (size_t i = 0; i < n; ++i) joined[i] = in.data()[i];
+    for (size_t i = 0; i < m; ++i) joined[n + i] = v.data()[i];
+  }
+
+  // Caches the projection p of `in` (whose input_key is `key`), replacing the oldest entry.
+  void remember(const Vector& in, const Projection& p, uint64_t key) const {
+    CacheEntry& e = cache_[cache_next_];
+    cache_next_ = (cache_next_ + 1) % cache_.size();
+    for (Eigen::Index i = 0; i < in.size(); ++i) e.input.data()[i] = in.data()[i];  // sized in configure()
+    e.indices.resize(p.indices.size());                          // reserved in configure()
+    std::memcpy(e.indices.data(), p.indices.data(), p.indices.size() * sizeof(int64_t));
+    e.key = key;
+    e.valid = true;
   }
 
 #if GRL_TILE_CODING_SIMD
@@ -183,17 +199,8 @@ class TileCodingProjector : public Projector {
     const bool cached = owns_cache();
     bool prefix_ready = false;
     for (size_t k = 0; k < variants.size(); ++k) {
-      const Vector& v = variants[k];
-      const size_t m = static_cast<size_t>(v.size());
-      if (n + m != total) {
-        throw ConfigError("input has " + std::to_string(n + m) + " dimensions but 'resolution' has " +
-                              std::to_string(total),
-                          path());
-      }
-      if (static_cast<size_t>(joined_.size()) != total) joined_.resize(static_cast<Eigen::Index>(total));
-      double* joined = joined_.data();
-      for (size_t i = 0; i < n; ++i) joined[i] = in.data()[i];
-      for (size_t i = 0; i < m; ++i) joined[n + i] = v.data()[i];
+      check_dimensions(n + static_cast<size_t>(variants[k].size()));
+      join(in, variants[k]);
       uint32_t* prefix = prefix_h_.data();
       uint32_t* work = work_h_.data();
       if (!prefix_ready) {
@@ -206,15 +213,7 @@ class TileCodingProjector : public Projector {
       Projection& p = (*out)[k];
       p.set_index(t);
       finish_simd(work, p.indices.data());
-      if (cached) {
-        CacheEntry& e = cache_[cache_next_];
-        cache_next_ = (cache_next_ + 1) % cache_.size();
-        for (size_t i = 0; i < total; ++i) e.input.data()[i] = joined[i];  // sized in configure()
-        e.indices.resize(t);  // reserved in configure()
-        std::memcpy(e.indices.data(), p.indices.data(), t * sizeof(int64_t));
-        e.key = input_key(joined_);
-        e.valid = true;
-      }
+      if (cached) remember(joined_, p, input_key(joined_));
     }
   }
 #endif

@@ -296,16 +296,17 @@ class LinearRepresentation : public ParameterizedRepresentation {
   // found for the same projection if the table has not been rebuilt since, found anew otherwise.
   void locate(const TraceEntry& e) {
     const Projection& p = e.projection;
+    const Located* found = nullptr;
     for (const Located& rec : located_) {
       if (rec.epoch == sparse_.epoch() && rec.indices == p.indices) {
-        e.cells = rec.cells;
-        e.cells_owner = this;
-        e.cells_epoch = rec.epoch;
-        gather_live(e);
-        return;
+        found = &rec;
+        break;
       }
     }
-    find_cells(p, &e.cells);
+    if (found != nullptr)
+      e.cells = found->cells;
+    else
+      find_cells(p, &e.cells);
     e.cells_owner = this;
     e.cells_epoch = sparse_.epoch();
     gather_live(e);

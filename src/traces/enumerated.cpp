@@ -181,10 +181,7 @@ class EnumeratedTrace : public Trace {
   // records besides, sized for many steps of tombstones: every entry gets a new serial above
   // the new floor, so every older record is empty.
   void rebuild_owners(size_t more) {
-    if (!replacing_) {  // no owner table; serials are kept all the same
-      for (size_t k = 0; k < count_; ++k) serials_[(head_ + k) & (ring_.size() - 1)] = next_serial_++;
-      return;
-    }
+    if (!replacing_) return;  // accumulating traces keep no owners
     size_t live = 0;
     for (size_t k = 0; k < count_; ++k) {
       const TraceEntry& e = at(k);
