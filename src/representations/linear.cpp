@@ -22,6 +22,7 @@ namespace {
 
 constexpr size_t kDenseLimit = size_t(1) << 20;  // parameters; 8 MB
 constexpr char kMagic[] = "GRL-LINEAR-1";
+static_assert(TraceEntry::kSinks == SparseMap<double>::kSinks, "a trace entry's sinks are the table's");
 
 class LinearRepresentation : public ParameterizedRepresentation {
  public:
@@ -108,13 +109,10 @@ class LinearRepresentation : public ParameterizedRepresentation {
     rec.indices = p.indices;
     const double sum = find_cells(p, &rec.cells);  // checks the indices before any change
     rec.epoch = sparse_.epoch();
-    const int64_t* indices = p.indices.data();
-    const uint32_t* cells = rec.cells.data();
     const double delta = target - sum / static_cast<double>(n);
     const double step = alpha * delta;
     if (!std::isfinite(step)) non_finite(step);
-    for (size_t j = 0; j < n; ++j)
-      if (indices[j] != Projection::kInvalid) sparse_.value_at(cells[j]) += step;
+    sparse_.add_at(rec.cells.data(), n, step);  // removed indices' positions are sinks
     return delta;
   }
 
@@ -247,7 +245,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
                                    "); the learning diverged");
   }
 
-  // The table positions of p's indices, one per index (0 for removed ones), inserting initial
+  // The table positions of p's indices, one per index (a sink for removed ones), inserting initial
   // values for new ones as an update would; a bad index throws before anything changes.
   // Returns the sum of the values at the valid indices, in index order (as value() sums them).
   // Inlined: it is update_toward()'s hot loop.
@@ -262,7 +260,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
     for (size_t j = 0; j < n; ++j) {
       const int64_t k = indices[j];
       if (k == Projection::kInvalid) {
-        out[j] = 0;
+        out[j] = static_cast<uint32_t>(sparse_.sink() + j % SparseMap<double>::kSinks);
         continue;
       }
       out[j] = static_cast<uint32_t>(sparse_.locate(k, [&] { return initial(static_cast<size_t>(k)); }));
@@ -285,10 +283,10 @@ class LinearRepresentation : public ParameterizedRepresentation {
       if (e.cells_owner != this || e.cells_epoch != sparse_.epoch() || e.cells.size() != p.indices.size())
         locate(e);
       // A replacing trace removes indices from older entries (a fifth of the positions an
-      // update visits, in sarsa_tc.yaml); the positions of the remaining ones are gathered
-      // again only when the trace removed some, and the update then needs no branch per index.
-      if (e.live_valid != e.valid) gather_live(e);
-      sparse_.add_at(e.live.data(), e.live_size, d);
+      // update visits, in sarsa_tc.yaml) and points their positions at sinks (TraceEntry::
+      // removed), so every entry is one loop of the same length without a branch per index.
+      if (e.valid == 0) continue;
+      sparse_.add_at(e.cells.data(), e.cells.size(), d);
     }
   }
 
@@ -309,23 +307,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
       find_cells(p, &e.cells);
     e.cells_owner = this;
     e.cells_epoch = sparse_.epoch();
-    gather_live(e);
-  }
-
-  // The positions of the entry's valid indices, in order, without a branch per index.
-  static void gather_live(const TraceEntry& e) {
-    const size_t n = e.projection.indices.size();
-    if (e.live.size() < n) e.live.resize(n);
-    const int64_t* indices = e.projection.indices.data();
-    const uint32_t* cells = e.cells.data();
-    uint32_t* live = e.live.data();
-    size_t k = 0;
-    for (size_t j = 0; j < n; ++j) {
-      live[k] = cells[j];
-      k += static_cast<size_t>(indices[j] != Projection::kInvalid);
-    }
-    e.live_size = k;
-    e.live_valid = e.valid;
+    e.cells_sink = static_cast<uint32_t>(sparse_.sink());
   }
 
   void update_output(const Projection& p, size_t o, double delta) {

@@ -247,14 +247,17 @@ class EnumeratedTrace : public Trace {
 
   // Removes index idx (at position pos, and at its repeats) from the binary entry at slot s.
   void invalidate(size_t s, size_t pos, int64_t idx) {
-    std::vector<int64_t>& old = ring_[s].projection.indices;
+    TraceEntry& e = ring_[s];
+    std::vector<int64_t>& old = e.projection.indices;
     old[pos] = Projection::kInvalid;
-    --ring_[s].valid;
+    e.removed(pos);
+    --e.valid;
     if (!duplicates_[s]) return;
-    for (int64_t& k : old) {
-      if (k == idx) {
-        k = Projection::kInvalid;
-        --ring_[s].valid;
+    for (size_t j = 0; j < old.size(); ++j) {
+      if (old[j] == idx) {
+        old[j] = Projection::kInvalid;
+        e.removed(j);
+        --e.valid;
       }
     }
   }
@@ -330,6 +333,7 @@ class EnumeratedTrace : public Trace {
       before += w2;
       if (incoming(idx)) {
         idx = Projection::kInvalid;
+        e->removed(j);
       } else {
         after += w2;
         ++kept;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <unordered_map>
+#include <vector>
 
 #include "grl/core/rng.h"
 
@@ -69,10 +70,42 @@ TEST(SparseMap, GrowsAndKeepsEverythingLikeAnUnorderedMap) {
   EXPECT_EQ(visited, ref.size());
   // Absent keys.
   for (int64_t key = 200000; key < 201000; ++key) ASSERT_EQ(m.find(key), nullptr);
-  EXPECT_EQ(m.bytes(), m.capacity() * sizeof(std::pair<int64_t, double>));
+  EXPECT_EQ(m.bytes(), (m.capacity() + SparseMap<double>::kSinks) * sizeof(std::pair<int64_t, double>));
   m.clear();
   EXPECT_EQ(m.size(), 0u);
   EXPECT_EQ(m.find(ref.begin()->first), nullptr);
+}
+
+// Positions from locate() and the sinks after the table: adding at a sink changes no key's
+// value, and the sinks are never visited as keys, also after the table grew.
+TEST(SparseMap, AddingAtPositionsMovesTheirKeysAndSinksMoveNothing) {
+  SparseMap<double> m;
+  const int64_t keys[] = {5, 17, 5000, 123456};
+  std::vector<uint32_t> positions;
+  m.reserve(4);
+  const uint64_t epoch = m.epoch();
+  for (int64_t k : keys) positions.push_back(static_cast<uint32_t>(m.locate(k, [k] { return double(k); })));
+  EXPECT_EQ(m.epoch(), epoch);  // reserve() made room: no rebuild
+  for (size_t j = 0; j < SparseMap<double>::kSinks; ++j) positions.push_back(static_cast<uint32_t>(m.sink() + j));
+  EXPECT_EQ(m.sink(), m.capacity());
+  m.add_at(positions.data(), positions.size(), 0.5);
+  m.add_at(positions.data(), positions.size(), 0.25);
+  for (int64_t k : keys) EXPECT_DOUBLE_EQ(*m.find(k), double(k) + 0.75) << k;
+  EXPECT_EQ(m.size(), 4u);
+  size_t visited = 0;
+  m.for_each([&](int64_t key, double value) {
+    ++visited;
+    EXPECT_DOUBLE_EQ(value, double(key) + 0.75);
+  });
+  EXPECT_EQ(visited, 4u);
+  // Grow well past the first table: the keys move, their values stay, the sinks follow.
+  for (int64_t k = 1000000; k < 1005000; ++k) m.insert(k, 1.0);
+  EXPECT_NE(m.epoch(), epoch);
+  EXPECT_EQ(m.sink(), m.capacity());
+  for (int64_t k : keys) EXPECT_DOUBLE_EQ(*m.find(k), double(k) + 0.75) << k;
+  visited = 0;
+  m.for_each([&](int64_t, double) { ++visited; });
+  EXPECT_EQ(visited, 5004u);
 }
 
 TEST(SparseMap, SumUsesInitForAbsentKeysAndSkipsNegativeOnes) {

@@ -50,7 +50,7 @@ class SparseMap {
       if (s.key < 0) break;
       i = (i + 1) & mask_;
     }
-    if ((size_ + 1) * kLoad > slots_.size()) {
+    if ((size_ + 1) * kLoad > capacity()) {
       grow();
       return insert_with(key, make, created);
     }
@@ -117,7 +117,7 @@ class SparseMap {
   uint64_t epoch() const { return epoch_; }
   // Makes room for `n` more keys, so that the next n locate() calls do not rebuild the table.
   void reserve(size_t n) {
-    while ((size_ + n) * kLoad > slots_.size()) grow();
+    while ((size_ + n) * kLoad > capacity()) grow();
   }
   // The slot position of `key`, inserting make() if absent; call reserve() first.
   template <class Make>
@@ -136,7 +136,13 @@ class SparseMap {
     return i;
   }
   V& value_at(size_t position) { return slots_[position].value; }
-  // Adds `delta` at n positions from locate().
+  // kSinks positions after the table, sink() to sink() + kSinks - 1, that belong to no key:
+  // callers that keep positions point the ones they must leave alone there, so that a loop over
+  // positions needs no branch (adding to a sink changes nothing that is read). Like the other
+  // positions they stay valid while epoch() is unchanged.
+  static constexpr size_t kSinks = 16;
+  size_t sink() const { return mask_ + 1; }
+  // Adds `delta` at n positions from locate() or sink().
   void add_at(const uint32_t* positions, size_t n, V delta) {
     Slot* slots = slots_.data();
 #pragma GCC unroll 4
@@ -144,7 +150,7 @@ class SparseMap {
   }
 
   size_t size() const { return size_; }
-  size_t capacity() const { return slots_.size(); }
+  size_t capacity() const { return mask_ + 1; }
   size_t bytes() const { return slots_.size() * sizeof(Slot); }
   void clear() { init(10); }
 
@@ -167,8 +173,8 @@ class SparseMap {
   void init(unsigned bits) {
     bits_ = bits;
     shift_ = 64 - bits;
-    slots_.assign(size_t(1) << bits, Slot());
-    mask_ = slots_.size() - 1;
+    slots_.assign((size_t(1) << bits) + kSinks, Slot());
+    mask_ = (size_t(1) << bits) - 1;
     size_ = 0;
     epoch_ = next_epoch();
   }

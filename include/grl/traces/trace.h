@@ -15,22 +15,25 @@ struct TraceEntry {
   double decay = 1.0;   // decay this entry was added with
   // Index projections: the number of valid indices (not Projection::kInvalid), kept by the
   // trace. A trace only ever removes indices from an entry, and lowers `valid` when it does, so
-  // a representation can tell from it whether the entry changed (dense projections count 1).
+  // a representation can skip an entry that has none left (dense projections count 1).
   size_t valid = 0;
 
   // Where a representation keeps the parameters of the projection's indices (one position per
   // index), filled and checked by the representation that updates through the trace; `owner`
   // and `epoch` say whose positions they are. Traces call forget_cells() whenever they store a
-  // new projection in the entry (removing indices, i.e. setting them to kInvalid, keeps the
-  // remaining positions valid).
-  // `live` holds the positions of the valid indices only (the first live_size elements), as
-  // they were when `valid` was live_valid.
+  // new projection in the entry, and removed(j) whenever they remove index j from it (set it to
+  // kInvalid): its position then points at one of the representation's sinks (cells_sink to
+  // cells_sink + kSinks - 1, positions no parameter has), so that an update adds to every
+  // position without a branch per index, and the positions never need to be gathered again.
+  static constexpr size_t kSinks = 16;
   mutable std::vector<uint32_t> cells;
-  mutable std::vector<uint32_t> live;
-  mutable size_t live_size = 0, live_valid = 0;
+  mutable uint32_t cells_sink = 0;
   mutable const void* cells_owner = nullptr;
   mutable uint64_t cells_epoch = 0;
 
+  void removed(size_t j) const {
+    if (j < cells.size()) cells[j] = cells_sink + static_cast<uint32_t>(j % kSinks);
+  }
   void forget_cells() { cells_owner = nullptr; }
 };
 
