@@ -14,6 +14,7 @@
 #include "grl/predictors/predictor.h"
 #include "grl/projectors/projector.h"
 #include "grl/representations/representation.h"
+#include "grl/traces/trace.h"
 
 namespace grl {
 namespace {
@@ -162,6 +163,42 @@ predictor: {type: predictor/sarsa, projector: projector, representation: represe
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(Core_SarsaUpdate);
+
+// The replacing trace of sarsa_tc.yaml on its own: every step a projection of 16 features joins
+// the trace with decay 0.6305 (which keeps 9 entries). In the first variant the linear
+// representation first takes the step at the projection and then through the trace, as SARSA
+// does (predictors/td_common.h). The features are drawn from a pool of range(0) features: a
+// small pool makes most incoming features replace older occurrences (the owner table's work),
+// a large one makes the parameter table large.
+void trace_steps(benchmark::State& state, bool update) {
+  auto tree = build(R"(
+r: {type: representation/parameterized/linear, memory: 8388608}
+t: {type: trace/enumerated/replacing}
+)");
+  auto* r = tree->get<Representation>("r");
+  auto* t = tree->get<Trace>("t");
+  const uint64_t pool = static_cast<uint64_t>(state.range(0));
+  Rng rng(3);
+  std::vector<Projection> steps(1024);
+  for (Projection& p : steps) {
+    p.set_index(16);
+    for (int64_t& k : p.indices) k = static_cast<int64_t>(rng.integer(pool) * 2654435761u % 8388608u);
+  }
+  size_t k = 0;
+  for (auto _ : state) {
+    const Projection& p = steps[k++ & 1023];
+    if (update) {
+      r->update_toward(p, 0.0, 0.001);
+      if (t->size() > 0) r->update(*t, 0.001);
+    }
+    t->add(p, 0.97 * 0.65);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+void Core_ReplacingTraceStep(benchmark::State& state) { trace_steps(state, true); }
+BENCHMARK(Core_ReplacingTraceStep)->Arg(3000)->Arg(300000);
+void Core_ReplacingTraceAdd(benchmark::State& state) { trace_steps(state, false); }
+BENCHMARK(Core_ReplacingTraceAdd)->Arg(3000)->Arg(300000);
 
 // --- The learning step of the reference experiment, through the framework and by hand --------
 //
