@@ -80,7 +80,7 @@ class SparseMap {
         continue;
       }
       size_t i = static_cast<size_t>((static_cast<uint64_t>(key) * kGolden) >> shift);
-      if (slots[i].key == key) [[likely]] {  // the table is at most a quarter full
+      if (slots[i].key == key) [[likely]] {  // the table is at most an eighth full
         total += slots[i].value;
         continue;
       }
@@ -162,9 +162,11 @@ class SparseMap {
 
  private:
   static constexpr uint64_t kGolden = 0x9E3779B97F4A7C15ULL;
-  // The table doubles before it is more than 1/kLoad full: at a quarter full, most lookups end
-  // at their first slot, so the probe loop's branches are predictable.
-  static constexpr size_t kLoad = 4;
+  // The table doubles before it is more than 1/kLoad full: at an eighth full, most lookups end
+  // at their first slot, so the probe loop's branches are predictable (a quarter full costs
+  // sarsa_tc.yaml 3% more time and 17% more mispredicted branches; docs/performance.md, tenth
+  // round).
+  static constexpr size_t kLoad = 8;
   struct Slot {
     int64_t key = -1;
     V value = V();
