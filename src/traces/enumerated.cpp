@@ -107,7 +107,7 @@ class EnumeratedTrace : public Trace {
 
     bool empty(const Record& r) const { return r.serial < floor_; }
 
-    // Whether n more records fit (the table is at most a quarter full, tombstones included).
+    // Whether n more records fit (the table is at most an eighth full, tombstones included).
     bool room(size_t n) const { return (size_ + n) * kLoad <= records_.size(); }
 
     // An empty table of at least `capacity` records (a power of two, at least 1024: 24 KB); it
@@ -144,7 +144,7 @@ class EnumeratedTrace : public Trace {
     }
 
    private:
-    static constexpr size_t kLoad = 4;  // at most a quarter full, as SparseMap
+    static constexpr size_t kLoad = 8;  // at most an eighth full, as SparseMap
 
     size_t home(int64_t key) const {
       return static_cast<size_t>((static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ULL) >> 40) & mask_;
@@ -187,7 +187,10 @@ class EnumeratedTrace : public Trace {
       const TraceEntry& e = at(k);
       if (e.projection.binary()) live += e.valid;
     }
-    owners_.reset(16 * (live + more), next_serial_);
+    // 32 records per live index, at most an eighth full: three times as many tombstones as live
+    // records fit before the next rebuild (16 records a quarter full gave the same room and
+    // 5% more mispredicted branches per learning step in sarsa_tc.yaml).
+    owners_.reset(32 * (live + more), next_serial_);
     for (size_t k = 0; k < count_; ++k) {
       const size_t s = (head_ + k) & (ring_.size() - 1);
       serials_[s] = next_serial_++;
