@@ -76,6 +76,30 @@ TEST(SparseMap, GrowsAndKeepsEverythingLikeAnUnorderedMap) {
   EXPECT_EQ(m.find(ref.begin()->first), nullptr);
 }
 
+// The table is at most an eighth full while it has fewer than 2^20 slots, and at most a quarter
+// full from then on; it doubles only when it must, so it never holds more than 16 (small) or 8
+// (large) slots per key once it has grown.
+TEST(SparseMap, AnEighthFullWhileSmallAQuarterFullWhenLarge) {
+  SparseMap<double> m;
+  constexpr size_t kLarge = size_t(1) << 20;
+  size_t grew = 0;
+  for (int64_t key = 0; key < 400000; ++key) {
+    const size_t before = m.capacity();
+    m.insert(key * 7919, 1.0);
+    const size_t c = m.capacity();
+    ASSERT_LE(m.size() * (c < kLarge ? 8 : 4), c) << "after " << m.size() << " keys";
+    if (c != before) {
+      ++grew;
+      ASSERT_EQ(c, 2 * before);
+      // It had to: one more key would have made the smaller table too full.
+      ASSERT_GT(m.size() * (before < kLarge ? 8 : 4), before) << "after " << m.size() << " keys";
+      ASSERT_LE(c, m.size() * (c <= kLarge ? 16 : 8)) << "after " << m.size() << " keys";
+    }
+  }
+  EXPECT_EQ(m.capacity(), size_t(1) << 21);  // 400,000 keys: a quarter of 2^21 holds them
+  EXPECT_GT(grew, 8u);
+}
+
 // Positions from locate() and the sinks after the table: adding at a sink changes no key's
 // value, and the sinks are never visited as keys, also after the table grew.
 TEST(SparseMap, AddingAtPositionsMovesTheirKeysAndSinksMoveNothing) {

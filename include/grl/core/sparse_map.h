@@ -50,7 +50,7 @@ class SparseMap {
       if (s.key < 0) break;
       i = (i + 1) & mask_;
     }
-    if ((size_ + 1) * kLoad > capacity()) {
+    if (too_full(1)) {
       grow();
       return insert_with(key, make, created);
     }
@@ -117,7 +117,7 @@ class SparseMap {
   uint64_t epoch() const { return epoch_; }
   // Makes room for `n` more keys, so that the next n locate() calls do not rebuild the table.
   void reserve(size_t n) {
-    while ((size_ + n) * kLoad > capacity()) grow();
+    while (too_full(n)) grow();
   }
   // The slot position of `key`, inserting make() if absent; call reserve() first.
   template <class Make>
@@ -162,11 +162,16 @@ class SparseMap {
 
  private:
   static constexpr uint64_t kGolden = 0x9E3779B97F4A7C15ULL;
-  // The table doubles before it is more than 1/kLoad full: at an eighth full, most lookups end
-  // at their first slot, so the probe loop's branches are predictable (a quarter full costs
+  // The table doubles before it is more than an eighth full: most lookups then end at their
+  // first slot, so the probe loop's branches are predictable (a quarter full costs
   // sarsa_tc.yaml 3% more time and 17% more mispredicted branches; docs/performance.md, tenth
-  // round).
-  static constexpr size_t kLoad = 8;
+  // round). From kLargeSlots slots (16 MB of 16-byte slots) on, a table far larger than the
+  // caches, it doubles before it is more than a quarter full instead, so that a memory touched
+  // by millions of features costs 64-128 bytes per feature rather than 128-256.
+  static constexpr size_t kLargeSlots = size_t(1) << 20;
+  bool too_full(size_t more) const {
+    return (size_ + more) * (capacity() < kLargeSlots ? 8 : 4) > capacity();
+  }
   struct Slot {
     int64_t key = -1;
     V value = V();
