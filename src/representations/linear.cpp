@@ -282,9 +282,9 @@ class LinearRepresentation : public ParameterizedRepresentation {
       if (!std::isfinite(d)) non_finite(d);
       if (e.cells_owner != this || e.cells_epoch != sparse_.epoch() || e.cells.size() != p.indices.size())
         locate(e);
-      // A replacing trace removes indices from older entries (a fifth of the positions an
-      // update visits, in sarsa_tc.yaml) and points their positions at sinks (TraceEntry::
-      // removed), so every entry is one loop of the same length without a branch per index.
+      // A replacing trace removes indices from older entries (47% of the positions an update
+      // visits, in sarsa_tc.yaml) and points their positions at sinks (TraceEntry::removed), so
+      // every entry is one loop of the same length without a branch per index.
       if (e.valid == 0) continue;
       sparse_.add_at(e.cells.data(), e.cells.size(), d);
     }
