@@ -76,7 +76,8 @@ class SwimmerDynamics : public Dynamics {
   void kernel(const Vector& x, const Vector& u, Vector* xd, Vec& c, Vec& s, Vec& w, Vec& vx,
               Vec& vy, Vec& vn, Vec& vt, Vec& tmp, Vec& rhs, Vec& acc, Mat& e3,
               Solver& solver) const {
-    const Eigen::Index d = d_;
+    // The fixed sizes' loop bound is D itself, so that the compiler sees every element written.
+    const Eigen::Index d = D == Eigen::Dynamic ? d_ : D;
     using MapM = Eigen::Map<const Eigen::Matrix<double, D, D>>;
     const MapM p(p_.data(), d, d), g(g_.data(), d, d);
     for (Eigen::Index i = 0; i < d; ++i) {
