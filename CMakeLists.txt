@@ -66,6 +66,9 @@ foreach(dir ${GRL_ADDON_DIRS})
   endif()
 endforeach()
 
+# Profile-guided optimisation of libgrl (after the add-ons, which add sources to it).
+include(cmake/pgo.cmake)
+
 add_subdirectory(apps)
 
 if(GRL_BUILD_TESTS)

@@ -27,6 +27,7 @@ timer=/usr/bin/time
 echo "# GRL whole-run timings ($(date -u '+%Y-%m-%d %H:%M UTC'))"
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
 echo "commit:  $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+echo "build:   $build ($(sed -n 's/^GRL_PGO:BOOL=/GRL_PGO=/p' "$build/CMakeCache.txt" 2>/dev/null || echo 'no cache'))"
 echo "load:    $(uptime | sed 's/.*load average/load average/')"
 echo
 
@@ -77,4 +78,5 @@ if [[ ${BENCH:-1} != 0 && -x $bench ]]; then
   echo
 fi
 
+echo "build:   $build ($(sed -n 's/^GRL_PGO:BOOL=/GRL_PGO=/p' "$build/CMakeCache.txt" 2>/dev/null || echo 'no cache'))"
 echo "load:    $(uptime | sed 's/.*load average/load average/')"
