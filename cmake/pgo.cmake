@@ -83,6 +83,20 @@ add_custom_target(grl_pgo_profiles
   USES_TERMINAL VERBATIM)
 add_dependencies(grl grl_pgo_profiles)
 
+# With the profiles, link-time optimisation lets the speculative devirtualisation and inlining
+# that the counts suggest cross source files (the learning step calls through the projector,
+# representation, trace and environment interfaces, each in a file of its own).
+option(GRL_PGO_LTO "Link libgrl with link-time optimisation as well (GRL_PGO builds)" ON)
+if(GRL_PGO_LTO)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT _grl_ipo OUTPUT _grl_ipo_output LANGUAGES CXX)
+  if(_grl_ipo)
+    set_property(TARGET grl PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "GRL_PGO_LTO: link-time optimisation not supported here (${_grl_ipo_output})")
+  endif()
+endif()
+
 target_compile_options(grl PRIVATE -fprofile-use=${_grl_pgo_profiles} -fprofile-partial-training
                                    -fprofile-prefix-path=${CMAKE_BINARY_DIR} -Wno-missing-profile)
 # ccache would not see the profiles behind -fprofile-prefix-path: compile libgrl without it.
