@@ -9,7 +9,8 @@
 # training step touches only when that profile changed, so that editing one source recompiles
 # that source (twice: instrumented and optimised) and retrains, but not the whole library.
 #
-# GRL_PGO_GENERATE is for the instrumented build only: it names the directory the profiles go
+# GRL_PGO_LTO (on by default with GRL_PGO) links the optimised libgrl with link-time
+# optimisation as well. GRL_PGO_GENERATE is for the instrumented build only: it names the directory the profiles go
 # to.
 
 set(GRL_PGO_GENERATE "" CACHE PATH "Internal (the training build of GRL_PGO): instrument libgrl, writing profiles to this directory")
@@ -67,6 +68,7 @@ endforeach()
 
 set(_grl_pgo_args -G "${CMAKE_GENERATOR}" -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+    "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DCMAKE_CXX_FLAGS_RELEASE=${CMAKE_CXX_FLAGS_RELEASE}"
     -DGRL_PGO=OFF -DGRL_PGO_GENERATE=${_grl_pgo_dir}/raw -DGRL_BUILD_TESTS=OFF -DGRL_BUILD_BENCH=OFF)
 foreach(opt GRL_WITH_PYTHON GRL_WITH_MATLAB GRL_WITH_ROS GRL_WITH_ZEROMQ)
   if(DEFINED ${opt})

@@ -3,20 +3,27 @@
 #   PGO_DIR         build/<preset>/pgo: build/ (the instrumented build), raw/ (its counts),
 #                   profile/ (the counts the optimised build reads), stamps/, objects.txt
 #   CONFIGURE_ARGS  the instrumented build's cache arguments, separated by '|'
-# It (re)builds the instrumented libgrl and grld; when either is newer than the last training,
-# it runs the training experiments below, copies each profile that changed into profile/ and
+# It (re)builds the instrumented libgrl and grld; when either (or this script) is newer than the
+# last training, it runs the training experiments below, copies each profile that changed into profile/ and
 # touches its stamp, so that only the objects whose profiles changed are compiled again.
 cmake_minimum_required(VERSION 3.25)
 
 set(build ${PGO_DIR}/build)
 string(REPLACE "|" ";" CONFIGURE_ARGS "${CONFIGURE_ARGS}")
-if(NOT EXISTS ${build}/CMakeCache.txt)
+# Configured again whenever the arguments change (the main build's flags or add-on options).
+set(args_file ${PGO_DIR}/configure-args.txt)
+set(old_args "")
+if(EXISTS ${args_file})
+  file(READ ${args_file} old_args)
+endif()
+if(NOT EXISTS ${build}/CMakeCache.txt OR NOT old_args STREQUAL "${CONFIGURE_ARGS}")
   execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${build} ${CONFIGURE_ARGS}
                   OUTPUT_QUIET RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
-    file(REMOVE ${build}/CMakeCache.txt)
+    file(REMOVE ${build}/CMakeCache.txt ${args_file})
     message(FATAL_ERROR "GRL_PGO: configuring the instrumented build in ${build} failed")
   endif()
+  file(WRITE ${args_file} "${CONFIGURE_ARGS}")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} --build ${build} --target grld RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
