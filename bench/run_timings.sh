@@ -78,5 +78,4 @@ if [[ ${BENCH:-1} != 0 && -x $bench ]]; then
   echo
 fi
 
-echo "build:   $build ($(sed -n 's/^GRL_PGO:BOOL=/GRL_PGO=/p' "$build/CMakeCache.txt" 2>/dev/null || echo 'no cache'))"
 echo "load:    $(uptime | sed 's/.*load average/load average/')"

@@ -61,10 +61,8 @@ foreach(src IN LISTS _grl_sources)
   list(APPEND _grl_pgo_stamps "${stamp}")
   set_property(SOURCE "${abs}" APPEND PROPERTY OBJECT_DEPENDS "${stamp}")
 endforeach()
-file(WRITE ${_grl_pgo_dir}/objects.txt "")
-foreach(name IN LISTS _grl_pgo_names)
-  file(APPEND ${_grl_pgo_dir}/objects.txt "${name}\n")
-endforeach()
+list(JOIN _grl_pgo_names "\n" _grl_pgo_names_text)
+file(WRITE ${_grl_pgo_dir}/objects.txt "${_grl_pgo_names_text}\n")
 
 set(_grl_pgo_args -G "${CMAKE_GENERATOR}" -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
