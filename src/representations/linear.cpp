@@ -85,7 +85,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
   // (an entry stays in the trace for several steps) need no lookups.
   void update(const Trace& trace, double delta) override {
     ++version_;
-    if (limit_ || outputs_ != 1 || dense_mode_ || sparse_.capacity() > UINT32_MAX) {
+    if (limit_ || outputs_ != 1 || dense_mode_ || sparse_.position_end() > UINT32_MAX) {
       Representation::update(trace, delta);
       return;
     }
@@ -101,7 +101,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
   double update_toward(const Projection& p, double target, double alpha) override {
     ++version_;
     if (limit_ || clamped_ || outputs_ != 1 || dense_mode_ || !p.binary() || p.indices.empty() ||
-        sparse_.capacity() > UINT32_MAX)
+        sparse_.position_end() > UINT32_MAX)
       return Representation::update_toward(p, target, alpha);
     const size_t n = p.indices.size();
     Located& rec = located_[located_next_];
@@ -260,7 +260,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
     for (size_t j = 0; j < n; ++j) {
       const int64_t k = indices[j];
       if (k == Projection::kInvalid) {
-        out[j] = static_cast<uint32_t>(sparse_.sink() + j % SparseMap<double>::kSinks);
+        out[j] = static_cast<uint32_t>(sparse_.sink(j % SparseMap<double>::kSinks));
         continue;
       }
       out[j] = static_cast<uint32_t>(sparse_.locate(k, [&] { return initial(static_cast<size_t>(k)); }));
@@ -308,6 +308,7 @@ class LinearRepresentation : public ParameterizedRepresentation {
     e.cells_owner = this;
     e.cells_epoch = sparse_.epoch();
     e.cells_sink = static_cast<uint32_t>(sparse_.sink());
+    e.cells_sink_step = static_cast<uint32_t>(sparse_.sink_step());
   }
 
   void update_output(const Projection& p, size_t o, double delta) {

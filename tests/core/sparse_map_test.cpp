@@ -110,8 +110,14 @@ TEST(SparseMap, AddingAtPositionsMovesTheirKeysAndSinksMoveNothing) {
   const uint64_t epoch = m.epoch();
   for (int64_t k : keys) positions.push_back(static_cast<uint32_t>(m.locate(k, [k] { return double(k); })));
   EXPECT_EQ(m.epoch(), epoch);  // reserve() made room: no rebuild
-  for (size_t j = 0; j < SparseMap<double>::kSinks; ++j) positions.push_back(static_cast<uint32_t>(m.sink() + j));
-  EXPECT_EQ(m.sink(), m.capacity());
+  // The sinks are sink_step() apart, after every key's position, and distinct.
+  for (size_t j = 0; j < SparseMap<double>::kSinks; ++j) {
+    EXPECT_EQ(m.sink(j), m.sink() + j * m.sink_step());
+    for (size_t i = 0; i < 4; ++i) EXPECT_GT(m.sink(j), positions[i]);
+    positions.push_back(static_cast<uint32_t>(m.sink(j)));
+  }
+  EXPECT_EQ(m.position_end(), m.sink(SparseMap<double>::kSinks - 1) + 1);
+  for (size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(m.value_at(positions[i]), double(keys[i]));
   m.add_at(positions.data(), positions.size(), 0.5);
   m.add_at(positions.data(), positions.size(), 0.25);
   for (int64_t k : keys) EXPECT_DOUBLE_EQ(*m.find(k), double(k) + 0.75) << k;
@@ -125,10 +131,15 @@ TEST(SparseMap, AddingAtPositionsMovesTheirKeysAndSinksMoveNothing) {
   // Grow well past the first table: the keys move, their values stay, the sinks follow.
   for (int64_t k = 1000000; k < 1005000; ++k) m.insert(k, 1.0);
   EXPECT_NE(m.epoch(), epoch);
-  EXPECT_EQ(m.sink(), m.capacity());
+  std::vector<uint32_t> sinks;
+  for (size_t j = 0; j < SparseMap<double>::kSinks; ++j) sinks.push_back(static_cast<uint32_t>(m.sink(j)));
+  m.add_at(sinks.data(), sinks.size(), 100.0);
   for (int64_t k : keys) EXPECT_DOUBLE_EQ(*m.find(k), double(k) + 0.75) << k;
   visited = 0;
-  m.for_each([&](int64_t, double) { ++visited; });
+  m.for_each([&](int64_t key, double value) {
+    ++visited;
+    if (key >= 1000000) EXPECT_DOUBLE_EQ(value, 1.0) << key;
+  });
   EXPECT_EQ(visited, 5004u);
 }
 

@@ -111,42 +111,45 @@ class SparseMap {
     }
   }
 
-  // Slot positions, for callers that update the same keys many times: a position stays valid
-  // while epoch() is unchanged (it changes whenever the table is rebuilt, and no two tables
-  // share an epoch).
+  // Positions, for callers that update the same keys many times: a position stays valid while
+  // epoch() is unchanged (it changes whenever the table is rebuilt, and no two tables share an
+  // epoch). A position counts in units of V from the start of the slots, so that a value is
+  // found from its position with one scaled address (add_at() is the hot loop of a trace update).
   uint64_t epoch() const { return epoch_; }
   // Makes room for `n` more keys, so that the next n locate() calls do not rebuild the table.
   void reserve(size_t n) {
     while (too_full(n)) grow();
   }
-  // The slot position of `key`, inserting make() if absent; call reserve() first.
+  // The position of `key`'s value, inserting make() if absent; call reserve() first.
   template <class Make>
   size_t locate(int64_t key, Make make) {
     size_t i = slot(key);
-    if (slots_[i].key == key) [[likely]] return i;
+    if (slots_[i].key == key) [[likely]] return position(i);
     while (true) {
       Slot& s = slots_[i];
-      if (s.key == key) return i;
+      if (s.key == key) return position(i);
       if (s.key < 0) break;
       i = (i + 1) & mask_;
     }
     slots_[i].key = key;
     slots_[i].value = make();
     ++size_;
-    return i;
+    return position(i);
   }
-  V& value_at(size_t position) { return slots_[position].value; }
-  // kSinks positions after the table, sink() to sink() + kSinks - 1, that belong to no key:
+  V& value_at(size_t position) { return *at(position); }
+  // kSinks positions that belong to no key, sink(0) to sink(kSinks - 1), sink_step() apart:
   // callers that keep positions point the ones they must leave alone there, so that a loop over
   // positions needs no branch (adding to a sink changes nothing that is read). Like the other
   // positions they stay valid while epoch() is unchanged.
   static constexpr size_t kSinks = 16;
-  size_t sink() const { return mask_ + 1; }
+  size_t sink(size_t j = 0) const { return position(mask_ + 1 + j); }
+  static constexpr size_t sink_step() { return kStep; }
+  // One past the largest position (the last sink's).
+  size_t position_end() const { return sink(kSinks - 1) + 1; }
   // Adds `delta` at n positions from locate() or sink().
   void add_at(const uint32_t* positions, size_t n, V delta) {
-    Slot* slots = slots_.data();
 #pragma GCC unroll 4
-    for (size_t j = 0; j < n; ++j) slots[positions[j]].value += delta;
+    for (size_t j = 0; j < n; ++j) *at(positions[j]) += delta;
   }
 
   size_t size() const { return size_; }
@@ -156,8 +159,8 @@ class SparseMap {
 
   template <class F>
   void for_each(F f) const {
-    for (const Slot& s : slots_)
-      if (s.key >= 0) f(s.key, s.value);
+    for (size_t i = 0; i <= mask_; ++i)
+      if (slots_[i].key >= 0) f(slots_[i].key, slots_[i].value);
   }
 
  private:
@@ -176,6 +179,15 @@ class SparseMap {
     int64_t key = -1;
     V value = V();
   };
+  // Positions: slot i's value is kStep * i + kOffset units of V from the start of the slots.
+  static constexpr size_t kStep = sizeof(Slot) / sizeof(V), kOffset = sizeof(int64_t) / sizeof(V);
+  static size_t position(size_t slot) { return kStep * slot + kOffset; }
+  V* at(size_t position) {
+    static_assert(sizeof(Slot) % sizeof(V) == 0 && sizeof(int64_t) % sizeof(V) == 0 &&
+                      offsetof(Slot, value) == sizeof(int64_t),
+                  "positions count whole values");
+    return reinterpret_cast<V*>(reinterpret_cast<char*>(slots_.data()) + position * sizeof(V));
+  }
 
   void init(unsigned bits) {
     bits_ = bits;
@@ -203,8 +215,8 @@ class SparseMap {
     std::vector<Slot> old;
     old.swap(slots_);
     init(bits_ + 1);
-    for (const Slot& s : old)
-      if (s.key >= 0) insert(s.key, s.value);
+    for (size_t i = 0; i + kSinks < old.size(); ++i)
+      if (old[i].key >= 0) insert(old[i].key, old[i].value);
   }
 
   std::vector<Slot> slots_;

@@ -22,17 +22,17 @@ struct TraceEntry {
   // index), filled and checked by the representation that updates through the trace; `owner`
   // and `epoch` say whose positions they are. Traces call forget_cells() whenever they store a
   // new projection in the entry, and removed(j) whenever they remove index j from it (set it to
-  // kInvalid): its position then points at one of the representation's sinks (cells_sink to
-  // cells_sink + kSinks - 1, positions no parameter has), so that an update adds to every
+  // kInvalid): its position then points at one of the representation's sinks (cells_sink +
+  // cells_sink_step * (j % kSinks), positions no parameter has), so that an update adds to every
   // position without a branch per index, and the positions never need to be gathered again.
   static constexpr size_t kSinks = 16;
   mutable std::vector<uint32_t> cells;
-  mutable uint32_t cells_sink = 0;
+  mutable uint32_t cells_sink = 0, cells_sink_step = 1;
   mutable const void* cells_owner = nullptr;
   mutable uint64_t cells_epoch = 0;
 
   void removed(size_t j) const {
-    if (j < cells.size()) cells[j] = cells_sink + static_cast<uint32_t>(j % kSinks);
+    if (j < cells.size()) cells[j] = cells_sink + cells_sink_step * static_cast<uint32_t>(j % kSinks);
   }
   void forget_cells() { cells_owner = nullptr; }
 };
