@@ -15,6 +15,7 @@
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define GRL_TILE_CODING_SIMD 1
+#include <immintrin.h>
 #else
 #define GRL_TILE_CODING_SIMD 0
 #endif
@@ -439,8 +440,14 @@ class TileCodingProjector : public Projector {
       hv &= mask;
       std::memcpy(done + b, &hv, sizeof(hv));
     }
+    // Widened four at a time.
     const size_t t = static_cast<size_t>(tilings_);
-    for (size_t j = 0; j < t; ++j) indices[j] = static_cast<int64_t>(done[j]);
+    size_t j = 0;
+    for (; j + 4 <= t; j += 4) {
+      const __m256i y = _mm256_cvtepu32_epi64(_mm_load_si128(reinterpret_cast<const __m128i*>(done + j)));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(indices + j), y);
+    }
+    for (; j < t; ++j) indices[j] = static_cast<int64_t>(done[j]);
   }
 #endif
 
