@@ -19,14 +19,22 @@ if(NOT GRL_ROS_FOUND)
 endif()
 message(STATUS "GRL add-on ros: enabled (roscpp ${GRL_ROS_roscpp_VERSION})")
 
-set(bridge ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_bridge.cpp)
-grl_addon_sources(${CMAKE_CURRENT_SOURCE_DIR}/src/ros_communicator.cpp ${bridge})
-# ROS flags only for the bridge, which includes ROS's message headers; those need C++17 (their
-# allocator rebind is gone in C++20), so the bridge is compiled as C++17 without the library's
-# precompiled header, and the rest of the library keeps its command lines.
-set_source_files_properties(${bridge} DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES INCLUDE_DIRECTORIES "${GRL_ROS_INCLUDE_DIRS}"
-                            COMPILE_OPTIONS "-std=c++17;${GRL_ROS_CFLAGS_OTHER}" SKIP_PRECOMPILE_HEADERS ON)
-target_link_libraries(grl PRIVATE ${GRL_ROS_LINK_LIBRARIES})
+# roscpp and its libraries are loaded only when a communicator/ros is configured: the bridge to
+# them is a module of its own, next to libgrl, that communicator/ros opens on first use. ROS's
+# message headers need C++17 (their allocator rebind is gone in C++20), so the module is compiled
+# as C++17; libgrl keeps its command lines and does not link ROS.
+grl_addon_sources(${CMAKE_CURRENT_SOURCE_DIR}/src/ros_communicator.cpp)
+target_link_libraries(grl PRIVATE ${CMAKE_DL_LIBS})
+add_library(grl_ros_bridge MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_bridge.cpp)
+set_target_properties(grl_ros_bridge PROPERTIES PREFIX "lib" CXX_STANDARD 17 CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
+target_compile_options(grl_ros_bridge PRIVATE ${GRL_ROS_CFLAGS_OTHER})
+target_include_directories(grl_ros_bridge PRIVATE ${GRL_ROS_INCLUDE_DIRS})
+target_link_libraries(grl_ros_bridge PRIVATE ${GRL_ROS_LINK_LIBRARIES})
+# Built with libgrl, since libgrl loads it at run time rather than linking it.
+add_dependencies(grl grl_ros_bridge)
+include(GNUInstallDirs)
+install(TARGETS grl_ros_bridge LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT python)
 
 add_executable(grl_ros_agent ${CMAKE_CURRENT_SOURCE_DIR}/src/grl_ros_agent.cpp)
 target_link_libraries(grl_ros_agent PRIVATE grl)

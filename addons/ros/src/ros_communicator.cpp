@@ -1,6 +1,9 @@
 // communicator/ros: exchanges vectors of doubles over ROS 1 topics (std_msgs/Float64MultiArray),
 // so that agent/communicator and environment/communicator work with ROS nodes (docs/interop.md;
 // the node grl_ros_agent runs a GRL agent on the other end).
+#include <dlfcn.h>
+
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -9,6 +12,34 @@
 
 namespace grl {
 namespace {
+
+// The bridge module's entry point, loaded on first use from the directory of the library that
+// holds this code (libgrl, or a program linked with it statically). Throws std::runtime_error.
+ros_bridge::OpenFn bridge() {
+  static std::once_flag once;
+  static ros_bridge::OpenFn open = nullptr;
+  static std::string error;
+  std::call_once(once, [] {
+    Dl_info info{};
+    std::string dir;
+    if (dladdr(reinterpret_cast<void*>(&bridge), &info) != 0 && info.dli_fname != nullptr) {
+      dir = info.dli_fname;
+      const size_t slash = dir.rfind('/');
+      dir = slash == std::string::npos ? std::string() : dir.substr(0, slash + 1);
+    }
+    const std::string file = dir + ros_bridge::kModule;
+    void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      const char* why = dlerror();
+      error = "cannot load the ROS bridge " + file + ": " + (why ? why : "unknown error");
+      return;
+    }
+    open = reinterpret_cast<ros_bridge::OpenFn>(dlsym(handle, ros_bridge::kOpenSymbol));
+    if (open == nullptr) error = file + " has no " + ros_bridge::kOpenSymbol;
+  });
+  if (open == nullptr) throw std::runtime_error(error);
+  return open;
+}
 
 class RosCommunicator : public Communicator {
  public:
@@ -26,8 +57,8 @@ class RosCommunicator : public Communicator {
     pub_topic_ = config.get<std::string>("publish");
     sub_topic_ = config.get<std::string>("subscribe");
     try {
-      topics_ = std::make_unique<ros_bridge::TopicPair>(config.get<std::string>("master"),
-                                                         config.get<std::string>("node"), pub_topic_, sub_topic_);
+      topics_.reset(bridge()(config.get<std::string>("master"), config.get<std::string>("node"), pub_topic_,
+                             sub_topic_));
     } catch (const std::runtime_error& e) {
       throw ConfigError(e.what(), path());
     }
