@@ -58,13 +58,15 @@ inline void bare_pendulum_step(double* th, double* w, double u) {
     *d0 = x1;
     *d1 = (1 / J) * (m * g * l * Sin::f(x0) - b * x1 - (K * K / R) * x1 + (K / R) * u);
   };
+  // The midpoints as x + k (h / 2), as rk4_steps forms them (the same doubles as x + (k h) / 2).
+  constexpr double half = h / 2;
   for (int s = 0; s < 5; ++s) {
     double a0, a1, b0, b1, c0, c1, d0, d1;
     f(*th, *w, &a0, &a1);
+    f(*th + a0 * half, *w + a1 * half, &b0, &b1);
     a0 *= h, a1 *= h;
-    f(*th + a0 / 2, *w + a1 / 2, &b0, &b1);
+    f(*th + b0 * half, *w + b1 * half, &c0, &c1);
     b0 *= h, b1 *= h;
-    f(*th + b0 / 2, *w + b1 / 2, &c0, &c1);
     c0 *= h, c1 *= h;
     f(*th + c0, *w + c1, &d0, &d1);
     d0 *= h, d1 *= h;

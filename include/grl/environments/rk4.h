@@ -20,20 +20,25 @@ class Rk4Integrable {
 };
 
 // Advances x[0..N) by `steps` RK4 steps of size h; eval(const double* x, double* xd) writes the
-// derivative. The arithmetic is the same, operation by operation, as model/dynamical's loop.
+// derivative. The results are those of model/dynamical's loop, bit for bit. The one difference
+// in the operations: the midpoints x + (k h) / 2 are formed as x + k (h / 2), so that the chain
+// from one derivative to the next has one multiplication instead of a multiplication and a
+// halving. Halving is exact and rounding commutes with it, so both give the same double unless
+// k h / 2 is subnormal (below 2.2e-308).
 template <int N, class Eval>
 inline void rk4_steps(double h, int steps, double* x, Eval eval) {
+  const double half = h / 2;
   double k1[N], k2[N], k3[N], k4[N], t[N];
   for (int s = 0; s < steps; ++s) {
     eval(x, k1);
     for (int i = 0; i < N; ++i) {
+      t[i] = x[i] + k1[i] * half;
       k1[i] *= h;
-      t[i] = x[i] + k1[i] / 2;
     }
     eval(t, k2);
     for (int i = 0; i < N; ++i) {
+      t[i] = x[i] + k2[i] * half;
       k2[i] *= h;
-      t[i] = x[i] + k2[i] / 2;
     }
     eval(t, k3);
     for (int i = 0; i < N; ++i) {
