@@ -39,8 +39,7 @@ class QPolicyBase : public ValuePolicy {
     projector_->project(in.v, actions, &projections_);
     if (out->size() != static_cast<Eigen::Index>(actions.size()))
       out->resize(static_cast<Eigen::Index>(actions.size()));
-    for (size_t k = 0; k < actions.size(); ++k)
-      (*out)[static_cast<Eigen::Index>(k)] = representation_->value(projections_[k]);
+    representation_->values(projections_.data(), actions.size(), out->data());
   }
 
   void distribution(const Observation& in, Vector* out) override {

@@ -70,6 +70,27 @@ class LinearRepresentation : public ParameterizedRepresentation {
     return clamp(raw(p, 0), 0);
   }
 
+  // Binary projections of one size, read from the sparse table in one pass (two to four of
+  // them: the actions of a Q policy); sums and divisions as value() does them.
+  void values(const Projection* ps, size_t n, double* out) const override {
+    const size_t m = n > 0 ? ps[0].indices.size() : 0;
+    bool batch = n >= 2 && n <= 4 && m > 0 && outputs_ == 1 && !clamped_ && !dense_mode_;
+    for (size_t k = 0; batch && k < n; ++k) batch = ps[k].binary() && ps[k].indices.size() == m;
+    if (!batch) return Representation::values(ps, n, out);
+    const int64_t* keys[4];
+    for (size_t k = 0; k < n; ++k) keys[k] = ps[k].indices.data();
+    double sums[4];
+    int64_t bad = Projection::kInvalid;
+    auto init = [this](int64_t k) { return initial(static_cast<size_t>(k)); };
+    switch (n) {
+      case 2: sparse_.sums<2>(keys, m, init, memory_, &bad, sums); break;
+      case 3: sparse_.sums<3>(keys, m, init, memory_, &bad, sums); break;
+      default: sparse_.sums<4>(keys, m, init, memory_, &bad, sums); break;
+    }
+    if (bad != Projection::kInvalid) [[unlikely]] index_error(bad);
+    for (size_t k = 0; k < n; ++k) out[k] = sums[k] / static_cast<double>(m);
+  }
+
   void read(const Projection& p, Vector* result) const override {
     if (static_cast<size_t>(result->size()) != outputs_) result->resize(static_cast<Eigen::Index>(outputs_));
     for (size_t o = 0; o < outputs_; ++o) (*result)[static_cast<Eigen::Index>(o)] = clamp(raw(p, o), o);

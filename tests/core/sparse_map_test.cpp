@@ -143,6 +143,34 @@ TEST(SparseMap, AddingAtPositionsMovesTheirKeysAndSinksMoveNothing) {
   EXPECT_EQ(visited, 5004u);
 }
 
+// sums<N> gives each total as sum() does, bit for bit: present and absent keys, probes past the
+// home slot (a small, crowded table), and the per-key path for negative keys, keys beyond the
+// limit (the first one reported) and limits that are not powers of two.
+TEST(SparseMap, BatchSumsEqualSumForEachArray) {
+  SparseMap<double> m(4);  // 16 slots: many keys miss their home slot once it has grown
+  Rng rng(5);
+  for (int i = 0; i < 300; ++i) m.insert(static_cast<int64_t>(rng.uniform(0, 1) * 4096), rng.uniform(-1, 1));
+  auto init = [](int64_t k) { return 1e-3 * static_cast<double>(k); };
+  for (int round = 0; round < 500; ++round) {
+    const uint64_t limit = round % 4 == 3 ? 4000 : 4096;
+    int64_t a[16], b[16], c[16], d[16];
+    int64_t* arrays[4] = {a, b, c, d};
+    for (int64_t* keys : arrays)
+      for (int j = 0; j < 16; ++j) keys[j] = static_cast<int64_t>(rng.uniform(0, 1) * 4096);
+    if (round % 5 == 4) b[3] = -1;
+    if (round % 7 == 6) c[9] = 5000, d[2] = 4100;
+    const int64_t* keys[4] = {a, b, c, d};
+    double totals[4];
+    int64_t bad = -1;
+    m.sums<4>(keys, 16, init, limit, &bad, totals);
+    int64_t expected_bad = -1;
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(totals[k], m.sum(keys[k], 16, init, limit, &expected_bad)) << round;
+    EXPECT_EQ(bad, expected_bad) << round;
+    m.sums<2>(keys, 16, init, limit, nullptr, totals);
+    EXPECT_EQ(totals[1], m.sum(b, 16, init, limit)) << round;
+  }
+}
+
 TEST(SparseMap, SumUsesInitForAbsentKeysAndSkipsNegativeOnes) {
   SparseMap<double> m;
   m.insert(1, 10);

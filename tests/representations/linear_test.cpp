@@ -475,6 +475,43 @@ TEST(LinearRepresentation, UpdateTowardEqualsValueThenUpdate) {
   });
 }
 
+// values() reads a Q policy's actions in one pass: bit for bit what value() gives each, for
+// every batch size, for present and absent parameters, with removed indices, in dense and sparse
+// storage and with a memory that is not a power of two; a bad index is the same error.
+TEST(LinearRepresentation, BatchReadEqualsReadingEachProjection) {
+  for (int64_t memory : {kSparseMemory, int64_t(5000000), kDenseMemory}) {
+    auto tree = linear_memory(memory, "", 4);
+    Representation& r = rep(*tree);
+    Rng rng(11);
+    std::vector<Projection> ps(5);
+    for (int round = 0; round < 200; ++round) {
+      const size_t n = 1 + round % 5, m = round % 7 == 6 ? 3 : 16;
+      for (size_t k = 0; k < n; ++k) {
+        ps[k].set_index(m);
+        for (size_t j = 0; j < m; ++j) ps[k].indices[j] = static_cast<int64_t>(rng.uniform(0, 1) * 300) * (memory / 300);
+        if (round % 11 == 10) ps[k].indices[m / 2] = Projection::kInvalid;
+      }
+      if (round % 13 == 12) ps[n - 1].set_index(m + 1), ps[n - 1].indices[m] = 7;  // sizes differ
+      double batch[5];
+      r.values(ps.data(), n, batch);
+      for (size_t k = 0; k < n; ++k)
+        ASSERT_EQ(batch[k], r.value(ps[k])) << "memory " << memory << " round " << round << " k " << k;
+      if (round % 3 == 0) r.update(ps[round % n], rng.uniform(-1, 1));  // parameters present and absent
+    }
+    ps[1].set_index(16);
+    for (size_t j = 0; j < 16; ++j) ps[1].indices[j] = static_cast<int64_t>(j);
+    ps[1].indices[9] = memory + 3;
+    double out[3];
+    try {
+      r.values(ps.data(), 3, out);
+      FAIL() << "index " << memory + 3 << " should be refused";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("feature index " + std::to_string(memory + 3) + " is outside"),
+                std::string::npos) << e.what();
+    }
+  }
+}
+
 // A bad index or a non-finite step changes nothing, as for update().
 TEST(LinearRepresentation, UpdateTowardChecksBeforeChanging) {
   auto tree = linear_memory(kSparseMemory);

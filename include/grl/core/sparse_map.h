@@ -68,9 +68,8 @@ class SparseMap {
   template <class Init>
   V sum(const int64_t* keys, size_t n, Init init, uint64_t limit = UINT64_MAX >> 1,
         int64_t* out_of_range = nullptr) const {
-    const Slot* slots = slots_.data();
-    const size_t mask = mask_;
-    const unsigned shift = shift_;
+    const char* bytes = reinterpret_cast<const char*>(slots_.data());
+    const unsigned shift = shift_ - kSlotBits;
     V total = V();
     for (size_t j = 0; j < n; ++j) {
       const int64_t key = keys[j];
@@ -79,25 +78,48 @@ class SparseMap {
         note_out_of_range(key, out_of_range);
         continue;
       }
-      size_t i = static_cast<size_t>((static_cast<uint64_t>(key) * kGolden) >> shift);
-      if (slots[i].key == key) [[likely]] {  // the table is at most an eighth full
-        total += slots[i].value;
+      const Slot& home = *reinterpret_cast<const Slot*>(bytes + home_offset(key, shift));
+      if (home.key == key) [[likely]] {  // the table is at most an eighth full
+        total += home.value;
         continue;
       }
-      while (true) {
-        const Slot& s = slots[i];
-        if (s.key == key) {
-          total += s.value;
-          break;
-        }
-        if (s.key < 0) {
-          total += init(key);
-          break;
-        }
-        i = (i + 1) & mask;
-      }
+      total += probe_value(key, home_offset(key, shift) >> kSlotBits, init);
     }
     return total;
+  }
+
+  // The sums of N arrays of m keys, totals[k] as sum(keys[k], m, init, limit, out_of_range)
+  // gives it (each in its own key order), in one pass that interleaves the N lookups of each
+  // position. When limit is a power of two, one check of all the keys' bits replaces the check
+  // per key: their OR is below the limit exactly when every key is (negative keys have the top
+  // bit set). Otherwise, or when a key is out of range or negative, it is N calls of sum().
+  template <size_t N, class Init>
+  void sums(const int64_t* const* keys, size_t m, Init init, uint64_t limit, int64_t* out_of_range,
+            V* totals) const {
+    uint64_t any = 0;
+    for (size_t k = 0; k < N; ++k)
+      for (size_t j = 0; j < m; ++j) any |= static_cast<uint64_t>(keys[k][j]);
+    if ((limit & (limit - 1)) != 0 || any >= limit) [[unlikely]] {
+      for (size_t k = 0; k < N; ++k) totals[k] = sum(keys[k], m, init, limit, out_of_range);
+      return;
+    }
+    const char* bytes = reinterpret_cast<const char*>(slots_.data());
+    const unsigned shift = shift_ - kSlotBits;
+    V t[N];
+    for (size_t k = 0; k < N; ++k) t[k] = V();
+    for (size_t j = 0; j < m; ++j) {
+#pragma GCC unroll 4
+      for (size_t k = 0; k < N; ++k) {
+        const int64_t key = keys[k][j];
+        const size_t offset = home_offset(key, shift);
+        const Slot& home = *reinterpret_cast<const Slot*>(bytes + offset);
+        if (home.key == key) [[likely]]
+          t[k] += home.value;
+        else
+          t[k] += probe_value(key, offset >> kSlotBits, init);
+      }
+    }
+    for (size_t k = 0; k < N; ++k) totals[k] = t[k];
   }
 
   // Adds `delta` to the values at `keys` (negative keys are skipped), inserting init(key) first
@@ -179,6 +201,10 @@ class SparseMap {
     int64_t key = -1;
     V value = V();
   };
+  // Slots are 2^kSlotBits bytes (V = double or int64_t), so that a slot's byte offset comes from
+  // the hash with one shift less and a mask.
+  static constexpr unsigned kSlotBits = 4;
+  static constexpr size_t kSlotMask = (size_t(1) << kSlotBits) - 1;
   // Positions: slot i's value is kStep * i + kOffset units of V from the start of the slots.
   static constexpr size_t kStep = sizeof(Slot) / sizeof(V), kOffset = sizeof(int64_t) / sizeof(V);
   static size_t position(size_t slot) { return kStep * slot + kOffset; }
@@ -203,8 +229,26 @@ class SparseMap {
     return counter.fetch_add(1, std::memory_order_relaxed) + 1;
   }
 
+  // The value of non-negative `key`, probing from slot i (its home), or init(key) when absent.
+  template <class Init>
+  V probe_value(int64_t key, size_t i, Init init) const {
+    while (true) {
+      const Slot& s = slots_[i];
+      if (s.key == key) return s.value;
+      if (s.key < 0) return init(key);
+      i = (i + 1) & mask_;
+    }
+  }
+
   static void note_out_of_range(int64_t key, int64_t* out_of_range) {
     if (key != -1 && out_of_range != nullptr && *out_of_range == -1) *out_of_range = key;
+  }
+
+  // The byte offset of key's home slot, slot(key) << kSlotBits, with shift = shift_ - kSlotBits:
+  // the hash shifted one step less, and masked.
+  static size_t home_offset(int64_t key, unsigned shift) {
+    static_assert(sizeof(Slot) == (size_t(1) << kSlotBits), "slots of 2^kSlotBits bytes");
+    return static_cast<size_t>((static_cast<uint64_t>(key) * kGolden) >> shift) & ~kSlotMask;
   }
 
   size_t slot(int64_t key) const {

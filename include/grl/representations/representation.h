@@ -19,6 +19,11 @@ class Representation : public Configurable {
   virtual void read(const Projection& p, Vector* result) const = 0;
   // Output 0 at p, without allocating.
   virtual double value(const Projection& p) const = 0;
+  // out[k] = value(ps[k]) for k < n (a policy reading every action's value): representations
+  // may read them in one pass; the values are the same.
+  virtual void values(const Projection* ps, size_t n, double* out) const {
+    for (size_t k = 0; k < n; ++k) out[k] = value(ps[k]);
+  }
   // Moves the prediction at p by delta (one entry per output).
   virtual void update(const Projection& p, const Vector& delta) = 0;
   // Moves output 0 at p by delta.
