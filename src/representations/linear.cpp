@@ -272,10 +272,18 @@ class LinearRepresentation : public ParameterizedRepresentation {
   // Inlined: it is update_toward()'s hot loop.
   [[gnu::always_inline]] double find_cells(const Projection& p, std::vector<uint32_t>* cells) {
     const size_t n = p.indices.size();
+    const int64_t* indices = p.indices.data();
+    // Every index valid and inside a power-of-two memory: one check of their OR, one pass.
+    uint64_t any = 0;
+    for (size_t j = 0; j < n; ++j) any |= static_cast<uint64_t>(indices[j]);
+    if ((memory_ & (memory_ - 1)) == 0 && any < memory_) {
+      sparse_.reserve(n);
+      cells->resize(n);
+      return sparse_.locate_all(indices, n, cells->data(), [this](int64_t k) { return initial(static_cast<size_t>(k)); });
+    }
     for (int64_t i : p.indices) check_index(i);
     sparse_.reserve(n);
     cells->resize(n);
-    const int64_t* indices = p.indices.data();
     uint32_t* out = cells->data();
     double sum = 0;
     for (size_t j = 0; j < n; ++j) {

@@ -171,6 +171,32 @@ TEST(SparseMap, BatchSumsEqualSumForEachArray) {
   }
 }
 
+// locate_all gives the positions locate() gives, inserting absent keys with make(key), and
+// the sum of the values in key order.
+TEST(SparseMap, LocateAllEqualsLocatingEachKey) {
+  SparseMap<double> a(4), b(4);
+  Rng rng(8);
+  auto make = [](int64_t k) { return 0.25 * static_cast<double>(k); };
+  for (int round = 0; round < 300; ++round) {
+    int64_t keys[16];
+    for (int64_t& k : keys) k = static_cast<int64_t>(rng.uniform(0, 1) * 2000);
+    a.reserve(16);
+    b.reserve(16);
+    uint32_t pa[16];
+    const double sum = a.locate_all(keys, 16, pa, make);
+    double expected = 0;
+    for (int j = 0; j < 16; ++j) {
+      const size_t p = b.locate(keys[j], [&] { return make(keys[j]); });
+      ASSERT_EQ(pa[j], p) << round;
+      expected += b.value_at(p);
+    }
+    ASSERT_EQ(sum, expected) << round;
+    a.add_at(pa, 16, 0.5);
+    b.add_at(pa, 16, 0.5);
+  }
+  EXPECT_EQ(a.size(), b.size());
+}
+
 TEST(SparseMap, SumUsesInitForAbsentKeysAndSkipsNegativeOnes) {
   SparseMap<double> m;
   m.insert(1, 10);

@@ -159,6 +159,28 @@ class SparseMap {
     return position(i);
   }
   V& value_at(size_t position) { return *at(position); }
+  // positions[j] = locate(keys[j], make(keys[j])) for n non-negative keys (call reserve(n)
+  // first), returning the sum of their values in key order, as value_at() would give them.
+  template <class Make>
+  V locate_all(const int64_t* keys, size_t n, uint32_t* positions, Make make) {
+    char* bytes = reinterpret_cast<char*>(slots_.data());
+    const unsigned shift = shift_ - kSlotBits;
+    V total = V();
+    for (size_t j = 0; j < n; ++j) {
+      const int64_t key = keys[j];
+      const size_t offset = home_offset(key, shift);
+      Slot* s = reinterpret_cast<Slot*>(bytes + offset);
+      if (s->key != key) [[unlikely]] {
+        const size_t p = locate(key, [&] { return make(key); });
+        positions[j] = static_cast<uint32_t>(p);
+        total += *at(p);
+        continue;
+      }
+      positions[j] = static_cast<uint32_t>(position(offset >> kSlotBits));
+      total += s->value;
+    }
+    return total;
+  }
   // kSinks positions that belong to no key, sink(0) to sink(kSinks - 1), sink_step() apart:
   // callers that keep positions point the ones they must leave alone there, so that a loop over
   // positions needs no branch (adding to a sink changes nothing that is read). Like the other
