@@ -273,10 +273,8 @@ class LinearRepresentation : public ParameterizedRepresentation {
   [[gnu::always_inline]] double find_cells(const Projection& p, std::vector<uint32_t>* cells) {
     const size_t n = p.indices.size();
     const int64_t* indices = p.indices.data();
-    // Every index valid and inside a power-of-two memory: one check of their OR, one pass.
-    uint64_t any = 0;
-    for (size_t j = 0; j < n; ++j) any |= static_cast<uint64_t>(indices[j]);
-    if ((memory_ & (memory_ - 1)) == 0 && any < memory_) {
+    // Every index valid and inside a power-of-two memory: one check for all, one pass.
+    if (SparseMap<double>::all_below_power_of_two(indices, n, memory_)) {
       sparse_.reserve(n);
       cells->resize(n);
       return sparse_.locate_all(indices, n, cells->data(), [this](int64_t k) { return initial(static_cast<size_t>(k)); });

@@ -138,7 +138,9 @@ TEST(SparseMap, AddingAtPositionsMovesTheirKeysAndSinksMoveNothing) {
   visited = 0;
   m.for_each([&](int64_t key, double value) {
     ++visited;
-    if (key >= 1000000) EXPECT_DOUBLE_EQ(value, 1.0) << key;
+    if (key >= 1000000) {
+      EXPECT_DOUBLE_EQ(value, 1.0) << key;
+    }
   });
   EXPECT_EQ(visited, 5004u);
 }
@@ -169,6 +171,17 @@ TEST(SparseMap, BatchSumsEqualSumForEachArray) {
     m.sums<2>(keys, 16, init, limit, nullptr, totals);
     EXPECT_EQ(totals[1], m.sum(b, 16, init, limit)) << round;
   }
+}
+
+TEST(SparseMap, AllBelowPowerOfTwoChecksEveryKeyAtOnce) {
+  const int64_t ok[] = {0, 5, 1023, 512};
+  const int64_t high[] = {0, 5, 1024, 512};
+  const int64_t removed[] = {0, -1, 3, 512};
+  EXPECT_TRUE(SparseMap<double>::all_below_power_of_two(ok, 4, 1024));
+  EXPECT_FALSE(SparseMap<double>::all_below_power_of_two(high, 4, 1024));
+  EXPECT_FALSE(SparseMap<double>::all_below_power_of_two(removed, 4, 1024));
+  EXPECT_FALSE(SparseMap<double>::all_below_power_of_two(ok, 4, 1500));  // not a power of two
+  EXPECT_TRUE(SparseMap<double>::all_below_power_of_two(ok, 0, 1));
 }
 
 // locate_all gives the positions locate() gives, inserting absent keys with make(key), and

@@ -17,7 +17,7 @@ namespace {
 // holds this code (libgrl, or a program linked with it statically). Throws std::runtime_error.
 ros_bridge::OpenFn bridge() {
   static std::once_flag once;
-  static ros_bridge::OpenFn open = nullptr;
+  static ros_bridge::OpenFn entry = nullptr;
   static std::string error;
   std::call_once(once, [] {
     Dl_info info{};
@@ -34,11 +34,11 @@ ros_bridge::OpenFn bridge() {
       error = "cannot load the ROS bridge " + file + ": " + (why ? why : "unknown error");
       return;
     }
-    open = reinterpret_cast<ros_bridge::OpenFn>(dlsym(handle, ros_bridge::kOpenSymbol));
-    if (open == nullptr) error = file + " has no " + ros_bridge::kOpenSymbol;
+    entry = reinterpret_cast<ros_bridge::OpenFn>(dlsym(handle, ros_bridge::kOpenSymbol));
+    if (entry == nullptr) error = file + " has no " + ros_bridge::kOpenSymbol;
   });
-  if (open == nullptr) throw std::runtime_error(error);
-  return open;
+  if (entry == nullptr) throw std::runtime_error(error);
+  return entry;
 }
 
 class RosCommunicator : public Communicator {

@@ -78,28 +78,36 @@ class SparseMap {
         note_out_of_range(key, out_of_range);
         continue;
       }
-      const Slot& home = *reinterpret_cast<const Slot*>(bytes + home_offset(key, shift));
+      const size_t offset = home_offset(key, shift);
+      const Slot& home = *reinterpret_cast<const Slot*>(bytes + offset);
       if (home.key == key) [[likely]] {  // the table is at most an eighth full
         total += home.value;
         continue;
       }
-      total += probe_value(key, home_offset(key, shift) >> kSlotBits, init);
+      total += probe_value(key, offset >> kSlotBits, init);
     }
     return total;
   }
 
+  // Whether limit is a power of two and all n keys are in [0, limit): one check of the keys'
+  // OR, which is below such a limit exactly when every key is (negative keys have the top bit
+  // set). Callers use it to skip the check per key; false leaves them the per-key path.
+  static bool all_below_power_of_two(const int64_t* keys, size_t n, uint64_t limit) {
+    uint64_t any = 0;
+    for (size_t j = 0; j < n; ++j) any |= static_cast<uint64_t>(keys[j]);
+    return (limit & (limit - 1)) == 0 && any < limit;
+  }
+
   // The sums of N arrays of m keys, totals[k] as sum(keys[k], m, init, limit, out_of_range)
   // gives it (each in its own key order), in one pass that interleaves the N lookups of each
-  // position. When limit is a power of two, one check of all the keys' bits replaces the check
-  // per key: their OR is below the limit exactly when every key is (negative keys have the top
-  // bit set). Otherwise, or when a key is out of range or negative, it is N calls of sum().
+  // position, without a check per key when all_below_power_of_two() holds for every array.
+  // Otherwise it is N calls of sum().
   template <size_t N, class Init>
   void sums(const int64_t* const* keys, size_t m, Init init, uint64_t limit, int64_t* out_of_range,
             V* totals) const {
-    uint64_t any = 0;
-    for (size_t k = 0; k < N; ++k)
-      for (size_t j = 0; j < m; ++j) any |= static_cast<uint64_t>(keys[k][j]);
-    if ((limit & (limit - 1)) != 0 || any >= limit) [[unlikely]] {
+    bool checked = true;
+    for (size_t k = 0; k < N; ++k) checked = checked && all_below_power_of_two(keys[k], m, limit);
+    if (!checked) [[unlikely]] {
       for (size_t k = 0; k < N; ++k) totals[k] = sum(keys[k], m, init, limit, out_of_range);
       return;
     }
